@@ -1,0 +1,38 @@
+# The README's two commands: `make reproduce` (main job on the embedded default) and
+# `make test`. Both create the virtual environment on first use and are idempotent.
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+CORES ?= 2
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES)
+
+.PHONY: reproduce test env lint dry-run ci-run jb-table clean
+
+$(STAMP): pyproject.toml requirements.lock
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --constraint requirements.lock --editable '.[dev]'
+	touch $(STAMP)
+
+env: $(STAMP)  ## create or update the virtual environment
+
+reproduce: $(STAMP)  ## every table, the comparison summary, on config/config.yaml
+	$(SNAKEMAKE) --configfile config/config.yaml
+
+test: $(STAMP)  ## the test suite
+	$(BIN)/pytest -q
+
+lint: $(STAMP)
+	$(BIN)/snakemake --lint
+
+dry-run: $(STAMP)
+	$(SNAKEMAKE) -n --configfile config/config.yaml
+
+ci-run: $(STAMP)  ## a real run on the small test config
+	$(SNAKEMAKE) --configfile config/test.yaml
+
+jb-table: $(STAMP)  ## regenerate analysis/data/jb_critical_values.csv (about 2 minutes)
+	$(BIN)/python scripts/make_jb_table.py
+
+clean:  ## remove generated outputs (not the environment)
+	rm -rf reports/tables reports/comparison results logs data/raw/synthetic
