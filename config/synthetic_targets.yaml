@@ -1,0 +1,37 @@
+# Calibration targets of the synthetic HRC cohort (Experiments 1 and 2, Chapter 5).
+# Per measure and condition: the per-participant mean and SD (ddof = 1) the cohort must
+# reproduce, written as printed (strings keep the printed precision: the tolerance is half
+# a unit of the last digit), and where the numbers come from. In the ledger these are
+# by construction: agreement with them is no evidence about the thesis. `table` names the
+# thesis table whose means and SDs of that measure the cohort reproduces by construction.
+exp1:
+  completion_time:  {source: "Table 5.2", table: "5.2", negotiation: ["440.2", "64.18"], no_negotiation: ["495.8", "57.78"]}
+  robot_task_share: {source: "Table 5.2", table: "5.2", negotiation: ["0.451", "0.03"], no_negotiation: ["0.416", "0.021"]}
+  conflicts:        {source: "Table 5.2", table: "5.2", negotiation: ["0.73", "0.78"], no_negotiation: ["5.85", "2.28"]}
+  # Table 5.4 (Godspeed, Experiment 1) is empty in the extracted text. The condition
+  # difference and the pooled SD come from Appendix A (for 40 + 40 participants
+  # SS_Columns = 20 diff^2 and MS_Error = pooled variance); the negotiation mean is an
+  # ASSUMPTION: equal to Experiment 2's negotiation mean (Table 5.9), the same model and task.
+  anthropomorphism: {source: "A.4 (diff 0.500, SD 0.771); negotiation mean assumed from Table 5.9",
+                     negotiation: ["2.88", "0.77"], no_negotiation: ["2.38", "0.77"]}
+  animacy:          {source: "A.5 (diff 0.296, SD 0.773); negotiation mean assumed from Table 5.9",
+                     negotiation: ["2.99", "0.77"], no_negotiation: ["2.69", "0.77"]}
+  likeability:      {source: "A.6 (diff 0.290, SD 0.656); negotiation mean assumed from Table 5.9",
+                     negotiation: ["3.62", "0.66"], no_negotiation: ["3.33", "0.66"]}
+  # A.7 is not extracted: the difference follows from the text's F = 20.83 with an ASSUMED
+  # pooled SD equal to Experiment 2's, sqrt((0.73^2 + 0.59^2) / 2) = 0.664.
+  perceived_intelligence: {source: "text F = 20.83 (diff 0.677), SD assumed from Table 5.9",
+                     negotiation: ["3.69", "0.66"], no_negotiation: ["3.01", "0.66"]}
+  perceived_safety: {source: "A.8 (diff 0.175, SD 0.637); negotiation mean assumed from Table 5.9",
+                     negotiation: ["3.68", "0.64"], no_negotiation: ["3.51", "0.64"]}
+exp2:
+  completion_time:  {source: "Table 5.7", table: "5.7", negotiation: ["486.3", "78.75"], wizard: ["463.95", "75.85"]}
+  robot_task_share: {source: "Table 5.7", table: "5.7", negotiation: ["0.463", "0.038"], wizard: ["0.469", "0.032"]}
+  # Table 5.13's z values pin the numbers of participants with 0, 1 and 2 conflicts
+  # uniquely (n = 40 per condition); they are used exactly and Table 5.7's SDs follow.
+  conflicts:        {source: "Table 5.13 z values", table: "5.7", negotiation: {0: 24, 1: 10, 2: 6}, wizard: {0: 25, 1: 12, 2: 3}}
+  anthropomorphism: {source: "Table 5.9", table: "5.9", negotiation: ["2.875", "0.665"], wizard: ["3.025", "0.71"]}
+  animacy:          {source: "Table 5.9", table: "5.9", negotiation: ["2.99", "0.73"], wizard: ["3.196", "0.71"]}
+  likeability:      {source: "Table 5.9", table: "5.9", negotiation: ["3.615", "0.73"], wizard: ["3.68", "0.67"]}
+  perceived_intelligence: {source: "Table 5.9", table: "5.9", negotiation: ["3.69", "0.73"], wizard: ["3.805", "0.59"]}
+  perceived_safety: {source: "Table 5.9", table: "5.9", negotiation: ["3.683", "0.75"], wizard: ["3.73", "0.77"]}

@@ -1,0 +1,1 @@
+"""Orchestration: config, schemas, ingest, synthetic cohorts, registry, rendering, rules."""

@@ -1,0 +1,156 @@
+"""Command line of the pipeline; the Snakemake rules call these steps one by one.
+
+    hrc-pipeline --help
+    hrc-pipeline table --help
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from pipeline import compare as comparison
+from pipeline import config as config_module
+from pipeline import registry
+from pipeline.errors import InputError
+from pipeline.hrc_measures import participant_measures
+from pipeline.hrc_schema import HRC_CHARACTERS_SCHEMA, QUESTIONNAIRE_SCHEMA, read_validated
+from pipeline.io import write_csv, write_text
+from pipeline.render import caption_with_source, write_all
+from pipeline.synthetic_hrc import simulate_hrc
+from pipeline.tables import build
+
+
+def _synthesise_hrc(args: argparse.Namespace) -> None:
+    targets = yaml.safe_load(Path(args.targets).read_text())
+    characters, questionnaire = simulate_hrc(
+        targets, args.n_participants, args.correlation, args.seed
+    )
+    write_csv(args.characters, characters)
+    write_csv(args.questionnaire, questionnaire)
+
+
+def _measures(args: argparse.Namespace) -> None:
+    characters = read_validated(Path(args.characters), HRC_CHARACTERS_SCHEMA)
+    questionnaire = read_validated(Path(args.questionnaire), QUESTIONNAIRE_SCHEMA)
+    measures = participant_measures(
+        characters, questionnaire, Path(args.characters), Path(args.questionnaire)
+    )
+    write_csv(args.out, measures)
+
+
+def _calibrated_rows(targets_path: str | None, table: str) -> set[str]:
+    """Measures whose numbers in `table` the synthetic cohort reproduces by construction."""
+    if not targets_path:
+        return set()
+    targets = yaml.safe_load(Path(targets_path).read_text())
+    return {m for exp in targets.values() for m, spec in exp.items() if spec.get("table") == table}
+
+
+def _table(args: argparse.Namespace) -> None:
+    entry = registry.entry(args.id)
+    measures = pd.read_csv(args.measures)
+    built = build(entry, measures, args.alpha)
+    write_all(args.id, caption_with_source(entry["caption"], args.data_label), built,
+              Path(args.prefix))
+    reported = comparison.read_reported(args.reported)
+    result = comparison.compare(
+        reported, entry["reported"], built.values, _calibrated_rows(args.targets, entry["reported"])
+    )
+    write_csv(args.comparison, result)
+
+
+def _summary(args: argparse.Namespace) -> None:
+    frames = [pd.read_csv(p, dtype={"table": str}) for p in args.comparisons]
+    rows = pd.concat(frames, ignore_index=True)
+    counts = comparison.summary(rows)
+    write_csv(args.csv, counts)
+    differs = rows[rows["verdict"] == "differs"]
+    lines = [
+        "# Reported vs recomputed numbers, per table",
+        "",
+        f"Data: {args.data_label}. `by-construction` numbers are calibration targets of the "
+        "synthetic cohort: their agreement is no evidence.",
+        "",
+        counts.to_markdown(index=False),
+        "",
+        "## Numbers that differ",
+        "",
+        differs[["table", "row", "column", "printed", "recomputed", "tolerance", "kind"]]
+        .to_markdown(index=False, floatfmt=".6g")
+        if not differs.empty
+        else "None.",
+        "",
+    ]
+    write_text(args.markdown, "\n".join(lines))
+
+
+def _check_config(args: argparse.Namespace) -> None:
+    config_module.load(args.config)
+    print(f"{args.config}: valid")
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="hrc-pipeline",
+        description="Steps of the thesis reproduction pipeline. Normally run through "
+        "Snakemake (see README); each step can also be run alone.",
+    )
+    sub = top.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("synthesise-hrc", help="write the seeded synthetic HRC cohort (Chapter 5)")
+    p.add_argument("--targets", required=True, help="calibration targets YAML")
+    p.add_argument("--n-participants", type=int, default=40, help="per experiment (default 40)")
+    p.add_argument("--correlation", type=float, default=0.5,
+                   help="within-subject correlation of the two conditions (default 0.5)")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--characters", required=True, help="output hrc_characters.csv")
+    p.add_argument("--questionnaire", required=True, help="output questionnaire_items.csv")
+    p.set_defaults(func=_synthesise_hrc)
+
+    p = sub.add_parser("measures", help="validate HRC CSVs and compute per-participant measures")
+    p.add_argument("--characters", required=True, help="hrc_characters.csv")
+    p.add_argument("--questionnaire", required=True, help="questionnaire_items.csv")
+    p.add_argument("--out", required=True, help="output participant_measures.csv")
+    p.set_defaults(func=_measures)
+
+    p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
+    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.tables())}")
+    p.add_argument("--measures", required=True, help="participant_measures.csv")
+    p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
+    p.add_argument("--alpha", type=float, default=0.05, help="JB significance level")
+    p.add_argument("--data-label", required=True, help="data source named in the caption")
+    p.add_argument("--targets", help="synthetic targets YAML: marks by-construction numbers")
+    p.add_argument("--prefix", required=True, help="output stem, e.g. reports/tables/table_5_1")
+    p.add_argument("--comparison", required=True, help="output comparison CSV")
+    p.set_defaults(func=_table)
+
+    p = sub.add_parser("summary", help="summarise the per-table comparisons")
+    p.add_argument("--comparisons", nargs="+", required=True)
+    p.add_argument("--data-label", required=True)
+    p.add_argument("--csv", required=True)
+    p.add_argument("--markdown", required=True)
+    p.set_defaults(func=_summary)
+
+    p = sub.add_parser("check-config", help="validate a config file against the schema")
+    p.add_argument("config")
+    p.set_defaults(func=_check_config)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        args.func(args)
+    except InputError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,51 @@
+"""Load and validate the pipeline config against pipeline/schemas/config.schema.json."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from importlib import resources
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from pipeline.errors import InputError
+
+
+def schema() -> dict:
+    return json.loads(resources.files("pipeline").joinpath("schemas/config.schema.json").read_text())
+
+
+def validate(config: Mapping, source: str) -> None:
+    """Raise InputError naming the key and what was expected, for the first problems found."""
+    validator = jsonschema.Draft202012Validator(schema())
+    errors = sorted(validator.iter_errors(dict(config)), key=lambda e: list(e.absolute_path))
+    if not errors:
+        return
+    lines = []
+    for err in errors[:5]:
+        key = ".".join(str(p) for p in err.absolute_path) or "(top level)"
+        expected = err.schema.get("description") or _expected(err)
+        lines.append(f"{source}: key {key!r}: {err.message}; expected {expected}")
+    raise InputError("\n".join(lines))
+
+
+def _expected(err: jsonschema.ValidationError) -> str:
+    parts = [f"{k} {err.schema[k]}" for k in ("type", "minimum", "maximum", "exclusiveMinimum",
+                                              "exclusiveMaximum", "const", "enum")
+             if k in err.schema]
+    if "properties" in err.schema:
+        parts.append(f"keys {sorted(err.schema['properties'])}")
+    return ", ".join(parts) or "a value of the documented form"
+
+
+def load(path: Path | str) -> dict:
+    """Read a YAML config and validate it."""
+    path = Path(path)
+    try:
+        config = yaml.safe_load(path.read_text())
+    except FileNotFoundError as err:
+        raise InputError(f"{path}: config file not found") from err
+    validate(config or {}, str(path))
+    return config

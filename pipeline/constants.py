@@ -1,0 +1,84 @@
+"""Task and instrument constants of the thesis, in one place (Sections 4.2, 5.4, 5.6).
+
+Kept in ``pipeline`` and handed to ``dnf_core``/``analysis`` as plain values, never
+hard-coded inside them (../DESIGN.md section 3).
+"""
+
+from __future__ import annotations
+
+from types import MappingProxyType
+
+# 7-segment display: a top, b top-right, c bottom-right, d bottom, e bottom-left,
+# f top-left, g middle. The thesis places its first block on segment d.
+SEGMENTS_OF_CHARACTER = MappingProxyType(
+    {
+        "H": "bcefg",
+        "2": "abdeg",
+        "5": "acdfg",
+        "3": "abcdg",
+        "E": "adefg",
+        "6": "acdefg",
+        "9": "abcdfg",
+        "8": "abcdefg",
+    }
+)
+
+# Section 5.4: the characters of the HRC experiments.
+HRC_CHARACTERS: tuple[str, ...] = ("H", "2", "5", "3", "E", "6", "9", "8")
+
+# HRC experiments of Chapter 5 and their two within-subject conditions (model first).
+HRC_CONDITIONS = MappingProxyType(
+    {
+        "exp1": ("negotiation", "no_negotiation"),
+        "exp2": ("negotiation", "wizard"),
+    }
+)
+CONDITION_LABELS = MappingProxyType(
+    {
+        "exp1": {"negotiation": "With negotiation", "no_negotiation": "Without negotiation"},
+        "exp2": {"negotiation": "With negotiation", "wizard": "Human decision-maker"},
+    }
+)
+
+# Godspeed questionnaire (Bartneck et al.): dimension -> number of items, 1-5 scale.
+GODSPEED_ITEMS = MappingProxyType(
+    {
+        "anthropomorphism": 5,
+        "animacy": 6,
+        "likeability": 5,
+        "perceived_intelligence": 5,
+        "perceived_safety": 3,
+    }
+)
+GODSPEED_SCALE = (1, 5)
+
+OBJECTIVE_MEASURES: tuple[str, ...] = ("completion_time", "robot_task_share", "conflicts")
+SUBJECTIVE_MEASURES: tuple[str, ...] = tuple(GODSPEED_ITEMS)
+
+MEASURE_LABELS = MappingProxyType(
+    {
+        "completion_time": "Task Completion Time",
+        "robot_task_share": "Robot Task Share",
+        "conflicts": "Conflicts",
+        "anthropomorphism": "Anthropomorphism",
+        "animacy": "Animacy",
+        "likeability": "Likeability",
+        "perceived_intelligence": "Perceived Intelligence",
+        "perceived_safety": "Perceived Safety",
+    }
+)
+
+
+def blocks_of(character: str) -> int:
+    """Blocks needed to form a character: one per lit segment."""
+    return len(SEGMENTS_OF_CHARACTER[character])
+
+# Printed decimals of (mean, SD) per measure in the thesis's descriptive tables.
+MEASURE_DECIMALS = MappingProxyType(
+    {
+        "completion_time": (1, 2),
+        "robot_task_share": (3, 3),
+        "conflicts": (2, 2),
+        **{dimension: (3, 3) for dimension in GODSPEED_ITEMS},
+    }
+)

@@ -1,0 +1,34 @@
+"""Atomic writes: an output is complete or absent, never half-written."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+from pathlib import Path
+
+import pandas as pd
+
+
+def write_text(path: Path | str, text: str) -> None:
+    """Write text to a temporary file beside path, then rename it into place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_csv(path: Path | str, frame: pd.DataFrame) -> None:
+    """CSV with fixed line endings and float repr, so equal frames give equal bytes."""
+    write_text(path, frame.to_csv(index=False, lineterminator="\n"))
+
+
+def sha256(path: Path | str) -> str:
+    """Hex digest of a file's bytes."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()

@@ -1,0 +1,172 @@
+# Registry of the thesis's tables: one entry a table, rules and targets are generated from it.
+# id: output stem under reports/tables/; builder: a function in pipeline/tables.py;
+# reported: the table key in data/reported/chapter5.csv; caption: the thesis's caption.
+tables:
+  - id: table_5_1
+    chapter: "5"
+    builder: normality_effect
+    experiment: exp1
+    measures: [robot_task_share, completion_time, conflicts]
+    reported: "5.1"
+    caption: "Jarque-Bera normal distribution test and Cohen d effect size for the objective measures (Experiment 1). H=0 means data has a normal distribution."
+  - id: table_5_2
+    chapter: "5"
+    builder: descriptives
+    experiment: exp1
+    measures: [completion_time, robot_task_share, conflicts]
+    reported: "5.2"
+    caption: "Mean value and standard deviation of the objective measures (Experiment 1)."
+  - id: table_5_3
+    chapter: "5"
+    builder: normality_effect
+    experiment: exp1
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "5.3"
+    caption: "Jarque-Bera normal distribution test and Cohen d effect size for the subjective measures (Experiment 1). H=0 means data has a normal distribution."
+  - id: table_5_4
+    chapter: "5"
+    builder: descriptives
+    experiment: exp1
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "5.4"
+    caption: "Mean value and standard deviation of the subjective measures of the Godspeed questionnaire (Experiment 1)."
+  - id: table_5_6
+    chapter: "5"
+    builder: normality_effect
+    experiment: exp2
+    measures: [robot_task_share, completion_time, conflicts]
+    reported: "5.6"
+    caption: "Jarque-Bera normal distribution test and Cohen d effect size for the objective measures (Experiment 2). H=0 means data has a normal distribution."
+  - id: table_5_7
+    chapter: "5"
+    builder: descriptives
+    experiment: exp2
+    measures: [completion_time, robot_task_share, conflicts]
+    reported: "5.7"
+    caption: "Mean value and standard deviation of the objective measures (Experiment 2)."
+  - id: table_5_8
+    chapter: "5"
+    builder: normality_effect
+    experiment: exp2
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "5.8"
+    caption: "Jarque-Bera normal distribution test and Cohen d effect size for the subjective measures (Experiment 2). H=0 means data has a normal distribution."
+  - id: table_5_9
+    chapter: "5"
+    builder: descriptives
+    experiment: exp2
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "5.9"
+    caption: "Mean value and standard deviation of the subjective measures derived from the Godspeed questionnaire (Experiment 2)."
+  - id: table_A_1
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [completion_time]
+    reported: "A.1"
+    caption: "ANOVA Table for task completion time in the first experiment."
+  - id: table_A_2
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [robot_task_share]
+    reported: "A.2"
+    caption: "ANOVA Table for robot task share in the first experiment."
+  - id: table_A_3
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [conflicts]
+    reported: "A.3"
+    caption: "ANOVA Table for the number of conflicts in the first experiment."
+  - id: table_A_4
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [anthropomorphism]
+    reported: "A.4"
+    caption: "ANOVA Table for the Godspeed Anthropomorphism in the first experiment."
+  - id: table_A_5
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [animacy]
+    reported: "A.5"
+    caption: "ANOVA Table for the Godspeed Animacy in the first experiment."
+  - id: table_A_6
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [likeability]
+    reported: "A.6"
+    caption: "ANOVA Table for the Godspeed Likeability in the first experiment."
+  - id: table_A_7
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [perceived_intelligence]
+    reported: "A.7"
+    caption: "ANOVA Table for the Godspeed Perceived Intelligence in the first experiment."
+  - id: table_A_8
+    chapter: "A"
+    builder: anova
+    experiment: exp1
+    measures: [perceived_safety]
+    reported: "A.8"
+    caption: "ANOVA Table for the Godspeed Perceived Safety in the first experiment."
+  - id: table_A_9
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [completion_time]
+    reported: "A.9"
+    caption: "ANOVA Table for task completion time in the second experiment."
+  - id: table_A_10
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [robot_task_share]
+    reported: "A.10"
+    caption: "ANOVA Table for robot task share in the second experiment."
+  - id: table_A_11
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [conflicts]
+    reported: "A.11"
+    caption: "ANOVA Table for the number of conflicts in the second experiment."
+  - id: table_A_12
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [anthropomorphism]
+    reported: "A.12"
+    caption: "ANOVA Table for the Godspeed Anthropomorphism in the second experiment."
+  - id: table_A_13
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [animacy]
+    reported: "A.13"
+    caption: "ANOVA Table for the Godspeed Animacy in the second experiment."
+  - id: table_A_14
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [likeability]
+    reported: "A.14"
+    caption: "ANOVA Table for the Godspeed Likeability in the second experiment."
+  - id: table_A_15
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [perceived_intelligence]
+    reported: "A.15"
+    caption: "ANOVA Table for the Godspeed Perceived Intelligence in the second experiment."
+  - id: table_A_16
+    chapter: "A"
+    builder: anova
+    experiment: exp2
+    measures: [perceived_safety]
+    reported: "A.16"
+    caption: "ANOVA Table for the Godspeed Perceived Safety in the second experiment."
