@@ -1,0 +1,32 @@
+"""Reproduction pipeline of 'A Novel Decision-Making Architecture for Human-Robot
+Collaboration': data -> per-participant measures -> every thesis table -> comparison.
+
+    snakemake --cores 2                                  # everything
+    snakemake --cores 2 reports/tables/table_A_1.md      # one table
+"""
+
+import sys
+
+from pipeline import config as pipeline_config
+from pipeline.errors import InputError
+
+
+configfile: "config/config.yaml"
+
+
+try:
+    pipeline_config.validate(config, " + ".join(map(str, workflow.configfiles)) or "config")
+except InputError as err:
+    sys.exit(f"error: {err}")
+
+
+include: "pipeline/rules/common.smk"
+include: "pipeline/rules/hrc.smk"
+include: "pipeline/rules/tables.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        TABLE_OUTPUTS,
+        "reports/comparison/summary.md",

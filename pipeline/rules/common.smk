@@ -1,0 +1,28 @@
+# Shared names for the rules: where the inputs are and how outputs say where they came from.
+import sys
+from pathlib import Path
+
+from pipeline import registry
+
+PYTHON = sys.executable
+ENV = "../envs/pipeline.yaml"
+SEED = config["seed"]
+SYNTHETIC_HRC = config["input"]["hrc"] == "synthetic"
+
+if SYNTHETIC_HRC:
+    HRC_CHARACTERS = "data/raw/synthetic/hrc_characters.csv"
+    HRC_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
+    TARGETS = config["synthetic"]["hrc"]["targets"]
+    DATA_LABEL = f"synthetic cohort, seed {SEED}"
+else:
+    HRC_CHARACTERS = config["input"]["hrc"]["characters"]
+    HRC_QUESTIONNAIRE = config["input"]["hrc"]["questionnaire"]
+    TARGETS = None
+    DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
+
+TABLES = list(registry.tables())
+TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
+
+
+wildcard_constraints:
+    table="|".join(TABLES),

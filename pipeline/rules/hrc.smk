@@ -1,0 +1,42 @@
+# HRC experiments of Chapter 5: the synthetic cohort (default) and per-participant measures.
+
+if SYNTHETIC_HRC:
+
+    rule synthetic_hrc:
+        input:
+            targets=TARGETS,
+        output:
+            characters=HRC_CHARACTERS,
+            questionnaire=HRC_QUESTIONNAIRE,
+        params:
+            python=PYTHON,
+            seed=SEED,
+            n=config["synthetic"]["hrc"]["n_participants"],
+            rho=config["synthetic"]["hrc"]["within_subject_correlation"],
+        conda:
+            ENV,
+        log:
+            "logs/synthetic_hrc.log",
+        shell:
+            "{params.python} -m pipeline synthesise-hrc --targets {input.targets} --seed {params.seed}"
+            " --n-participants {params.n} --correlation {params.rho}"
+            " --characters {output.characters} --questionnaire {output.questionnaire}"
+            " 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule hrc_measures:
+    input:
+        characters=HRC_CHARACTERS,
+        questionnaire=HRC_QUESTIONNAIRE,
+    output:
+        "results/hrc/participant_measures.csv",
+    params:
+        python=PYTHON,
+    conda:
+        ENV,
+    log:
+        "logs/hrc_measures.log",
+    shell:
+        "{params.python} -m pipeline measures --characters {input.characters}"
+        " --questionnaire {input.questionnaire} --out {output}"
+        " 2> {log} || (cat {log} >&2; exit 1)"

@@ -1,0 +1,46 @@
+# One target per registry table (pipeline/registry.yaml): .md, .tex, .csv and its comparison.
+
+
+rule table:
+    input:
+        measures="results/hrc/participant_measures.csv",
+        reported=config["reported"],
+        targets=[TARGETS] if TARGETS else [],
+    output:
+        md="reports/tables/{table}.md",
+        tex="reports/tables/{table}.tex",
+        csv="reports/tables/{table}.csv",
+        comparison="reports/comparison/{table}.csv",
+    params:
+        python=PYTHON,
+        alpha=config["analysis"]["alpha"],
+        label=DATA_LABEL,
+        targets=f"--targets {TARGETS}" if TARGETS else "",
+        prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
+    conda:
+        ENV,
+    log:
+        "logs/tables/{table}.log",
+    shell:
+        "{params.python} -m pipeline table --id {wildcards.table} --measures {input.measures}"
+        " --reported {input.reported} --alpha {params.alpha} --data-label '{params.label}'"
+        " {params.targets} --prefix {params.prefix} --comparison {output.comparison}"
+        " 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule comparison_summary:
+    input:
+        expand("reports/comparison/{table}.csv", table=TABLES),
+    output:
+        markdown="reports/comparison/summary.md",
+        csv="reports/comparison/summary.csv",
+    params:
+        python=PYTHON,
+        label=DATA_LABEL,
+    conda:
+        ENV,
+    log:
+        "logs/comparison_summary.log",
+    shell:
+        "{params.python} -m pipeline summary --comparisons {input} --data-label '{params.label}'"
+        " --csv {output.csv} --markdown {output.markdown} 2> {log} || (cat {log} >&2; exit 1)"
