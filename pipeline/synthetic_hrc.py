@@ -13,6 +13,7 @@ characters and questionnaire items. Writes the ``hrc_characters`` and
 from __future__ import annotations
 
 from collections.abc import Mapping
+from functools import lru_cache
 from math import lcm
 
 import numpy as np
@@ -81,6 +82,21 @@ def robot_blocks_for_share(share: float, rng: np.random.Generator) -> np.ndarray
     return blocks
 
 
+@lru_cache(maxsize=1)
+def balanced_shares(max_deviation: float = 0.3) -> np.ndarray:
+    """Reachable shares whose block split keeps every character's own share within
+    max_deviation of it. Whole blocks make some shares reachable only through an
+    all-or-nothing character (e.g. 1 robot block of 7 in "8"), which no session shows."""
+    sizes = np.array([blocks_of(c) for c in HRC_CHARACTERS])
+    rng = np.random.default_rng(0)
+    keep = [
+        share
+        for share in reachable_shares()
+        if np.abs(robot_blocks_for_share(share, rng) / sizes - share).max() <= max_deviation
+    ]
+    return np.array(keep)
+
+
 def _correlated_normals(n: int, rho: float, rng: np.random.Generator) -> np.ndarray:
     a, b = rng.standard_normal((2, n))
     return np.column_stack([a, rho * a + np.sqrt(1 - rho**2) * b])
@@ -104,7 +120,7 @@ def _allowed_values(measure: str) -> np.ndarray:
     if measure == "completion_time":
         return np.round(np.arange(60.0, 2000.0, TIME_STEP), 1)
     if measure == "robot_task_share":
-        return reachable_shares()
+        return balanced_shares()
     if measure == "conflicts":
         return np.arange(0.0, 8 * 7 + 1)
     items = GODSPEED_ITEMS[measure]

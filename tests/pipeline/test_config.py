@@ -1,0 +1,45 @@
+import copy
+
+import pytest
+import yaml
+
+from pipeline import config
+from pipeline.errors import InputError
+
+
+@pytest.fixture
+def good(root):
+    return yaml.safe_load((root / "config" / "config.yaml").read_text())
+
+
+def test_shipped_configs_are_valid(root):
+    for name in ("config.yaml", "test.yaml"):
+        config.load(root / "config" / name)
+
+
+@pytest.mark.parametrize(
+    "path,value,fragment",
+    [
+        (("synthetic", "hrc", "within_subject_correlation"), 3, "synthetic.hrc.within_subject_correlation"),
+        (("seed",), "abc", "'seed'"),
+        (("analysis", "alpha"), 0.9, "analysis.alpha"),
+        (("input", "hrc"), "real", "input.hrc"),
+    ],
+)
+def test_bad_values_name_the_key(good, path, value, fragment):
+    bad = copy.deepcopy(good)
+    node = bad
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = value
+    with pytest.raises(InputError) as err:
+        config.validate(bad, "my.yaml")
+    assert str(err.value).startswith("my.yaml: key ") and fragment in str(err.value)
+    assert "expected" in str(err.value)
+
+
+def test_unknown_key_is_named(good):
+    bad = copy.deepcopy(good)
+    bad["analysis"]["alhpa"] = 0.05
+    with pytest.raises(InputError, match="alhpa"):
+        config.validate(bad, "my.yaml")

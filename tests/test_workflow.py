@@ -1,0 +1,87 @@
+"""The Snakemake workflow end to end, in a scratch directory (a few seconds per run)."""
+
+import re
+import shutil
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+import yaml
+
+from tests.conftest import ROOT
+
+
+def snakemake(workdir, *args):
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
+         "--cores", "1", *args],
+        cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
+    )
+
+
+def job_counts(output: str) -> dict[str, int]:
+    table = output.split("Job stats:")[1].split("\n\n")[0]
+    return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+
+
+@pytest.fixture
+def workdir(tmp_path):
+    shutil.copytree(ROOT / "config", tmp_path / "config")
+    shutil.copytree(ROOT / "data" / "reported", tmp_path / "data" / "reported")
+    return tmp_path
+
+
+def test_dry_run_lists_every_table(workdir):
+    result = snakemake(workdir, "-n")
+    assert result.returncode == 0, result.stdout
+    counts = job_counts(result.stdout)
+    assert counts["table"] == 24 and counts["synthetic_hrc"] == 1 and counts["total"] == 28
+
+
+def test_one_table_builds_only_what_it_needs(workdir):
+    dry = snakemake(workdir, "-n", "reports/tables/table_A_1.md")
+    assert job_counts(dry.stdout) == {
+        "hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3
+    }
+    run = snakemake(workdir, "reports/tables/table_A_1.md")
+    assert run.returncode == 0, run.stdout
+    built = sorted(p.name for p in (workdir / "reports" / "tables").iterdir())
+    assert built == ["table_A_1.csv", "table_A_1.md", "table_A_1.tex"]
+    text = (workdir / "reports" / "tables" / "table_A_1.md").read_text()
+    assert "synthetic cohort, seed 20240101" in text and "| Columns" in text
+    assert "\\toprule" in (workdir / "reports" / "tables" / "table_A_1.tex").read_text()
+
+
+def test_malformed_csv_stops_with_one_message_and_no_output(workdir, cohort):
+    characters, questionnaire = cohort
+    raw = workdir / "data" / "raw"
+    raw.mkdir(parents=True)
+    characters.to_csv(raw / "hrc_characters.csv", index=False)
+    bad = questionnaire.copy()
+    bad.loc[12, "score"] = 7
+    bad.to_csv(raw / "questionnaire_items.csv", index=False)
+    config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+    config["input"]["hrc"] = {
+        "characters": "data/raw/hrc_characters.csv",
+        "questionnaire": "data/raw/questionnaire_items.csv",
+    }
+    (workdir / "real.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(workdir, "reports/tables/table_5_9.md", "--configfile", "real.yaml")
+    assert result.returncode != 0
+    errors = [ln for ln in result.stdout.splitlines() if ln.startswith("error: ")]
+    assert len(errors) == 1
+    assert "questionnaire_items.csv: column 'score': rows 13 (file lines 14)" in errors[0]
+    assert not (workdir / "results" / "hrc" / "participant_measures.csv").exists()
+    assert not (workdir / "reports" / "tables").exists()
+    assert pd.read_csv(raw / "questionnaire_items.csv").loc[12, "score"] == 7  # input untouched
+
+
+def test_bad_config_stops_naming_the_key(workdir):
+    config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+    config["synthetic"]["hrc"]["within_subject_correlation"] = 3
+    (workdir / "bad.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(workdir, "--configfile", "bad.yaml", "-n")
+    assert result.returncode != 0
+    assert "key 'synthetic.hrc.within_subject_correlation'" in result.stdout
+    assert "less than 1" in result.stdout or "exclusiveMaximum" in result.stdout
