@@ -9,11 +9,12 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from decimal import ROUND_HALF_UP, Decimal
 
 import numpy as np
 import pandas as pd
 
-from analysis import anova1, cohens_d, cohens_dz, jarque_bera
+from analysis import anova1, cohens_d, cohens_dz, jarque_bera, tukey_kramer
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
 from pipeline.hrc_measures import paired_values
 
@@ -27,6 +28,13 @@ class BuiltTable:
 
 def _long(records: list[tuple[str, str, float]]) -> pd.DataFrame:
     return pd.DataFrame(records, columns=["row", "column", "value"])
+
+
+def format_fixed(value: float, decimals: int) -> str:
+    """Round half up from the shortest decimal form, as a person writes 0.725 -> 0.73
+    (binary floats and Python's half-even rounding would print 0.72)."""
+    quantum = Decimal(1).scaleb(-decimals)
+    return str(Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_HALF_UP))
 
 
 def format_p(p: float, bound: str | None = None) -> str:
@@ -88,7 +96,7 @@ def descriptives(measures: pd.DataFrame, experiment: str, items: list[str], alph
         for condition in wide.columns:
             mean, sd = wide[condition].mean(), wide[condition].std(ddof=1)
             records += [(measure, f"{condition}/mean", mean), (measure, f"{condition}/sd", sd)]
-            row[labels[condition]] = f"{mean:.{dm}f} (STD={sd:.{ds}f})"
+            row[labels[condition]] = f"{format_fixed(mean, dm)} (STD={format_fixed(sd, ds)})"
         rows.append(row)
     notes = (f"Per-participant values, n = {len(wide)} per condition; STD with n-1.",)
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
@@ -98,7 +106,9 @@ def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: floa
     """Tables A.1-A.16: MATLAB ``anova1`` table of one measure, conditions as groups."""
     (measure,) = items
     wide = paired_values(measures, experiment, measure)
-    table = anova1({c: wide[c].to_numpy() for c in wide.columns}).to_frame()
+    groups = {c: wide[c].to_numpy() for c in wide.columns}
+    table = anova1(groups).to_frame()
+    tukey = tukey_kramer(groups, alpha=alpha).table.iloc[0]
     keys = {"Prob>F": "p"}
     records = [
         (r["Source"], keys.get(col, col), float(r[col]))
@@ -110,9 +120,13 @@ def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: floa
     for col in ("SS", "MS", "F", "Prob>F"):
         display[col] = [("" if np.isnan(v) else f"{v:.6g}") for v in table[col]]
     display["df"] = table["df"].astype(int).astype(str)
+    labels = CONDITION_LABELS[experiment]
     notes = (
         "One-way ANOVA treating the two conditions as independent groups, as the thesis did "
         "(each participant saw both conditions).",
+        f"Tukey-Kramer post-hoc, {labels[tukey.group_i]} minus {labels[tukey.group_j]}: "
+        f"difference {tukey.difference:.6g}, {100 * (1 - alpha):g}% interval "
+        f"[{tukey.lower:.6g}, {tukey.upper:.6g}], p = {tukey.p:.6g}.",
     )
     return BuiltTable(display, _long(records), notes)
 

@@ -1,0 +1,88 @@
+"""Table builders agree with the analysis functions; comparison verdicts follow the rules."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats
+
+from pipeline import registry
+from pipeline.compare import compare
+from pipeline.hrc_measures import paired_values, participant_measures
+from pipeline.render import latex, markdown
+from pipeline.tables import build, format_fixed, format_p
+
+
+@pytest.fixture(scope="module")
+def measures(cohort):
+    return participant_measures(*cohort)
+
+
+def test_format_fixed_rounds_half_up_from_shortest_repr():
+    assert format_fixed(29 / 40, 2) == "0.73"
+    assert format_fixed(2.675, 2) == "2.68"
+    assert format_fixed(0.03, 3) == "0.030"
+
+
+def test_format_p_prints_matlab_clamps():
+    assert format_p(0.5, "upper") == "0.5"
+    assert format_p(0.001, "lower") == "1.0000e-03"
+    assert format_p(0.02678) == "0.0268"
+
+
+def test_every_registry_entry_builds_and_renders(measures):
+    for table_id, entry in registry.tables().items():
+        built = build(entry, measures, alpha=0.05)
+        assert not built.display.empty and not built.values.empty
+        assert built.values["value"].notna().all()
+        assert markdown(table_id, "caption", built).startswith("**Table ")
+        assert "\\bottomrule" in latex(table_id, "caption", built)
+
+
+def test_anova_builder_equals_scipy(measures):
+    built = build(registry.entry("table_A_9"), measures, alpha=0.05)
+    wide = paired_values(measures, "exp2", "completion_time")
+    ref = stats.f_oneway(wide["negotiation"], wide["wizard"])
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("Columns", "F")] == pytest.approx(ref.statistic, rel=1e-10)
+    assert values[("Columns", "p")] == pytest.approx(ref.pvalue, rel=1e-8)
+
+
+def test_descriptives_are_sample_mean_and_sd(measures):
+    built = build(registry.entry("table_5_9"), measures, alpha=0.05)
+    wide = paired_values(measures, "exp2", "likeability")
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("likeability", "wizard/mean")] == pytest.approx(wide["wizard"].mean())
+    assert values[("likeability", "wizard/sd")] == pytest.approx(np.std(wide["wizard"], ddof=1))
+
+
+def _reported(rows):
+    frame = pd.DataFrame(rows, columns=["table", "row", "column", "printed", "value", "status"])
+    frame["value"] = pd.to_numeric(frame["value"])
+    return frame
+
+
+def test_verdicts():
+    reported = _reported(
+        [
+            ("T", "m", "mean", "0.73", 0.73, "ok"),
+            ("T", "m", "sd", "0.78", 0.78, "ok"),
+            ("T", "m/a", "jb_p", "0.5", 0.5, "ok"),
+            ("T", "m/b", "jb_p", "0.5", 0.5, "ok"),
+            ("T", "m/a", "jb_h", "", np.nan, "empty"),
+            ("T", "x", "F", "84", 8.4, "garbled"),
+        ]
+    )
+    values = pd.DataFrame(
+        [("m", "mean", 0.725), ("m", "sd", 0.7851), ("m/a", "jb_p", 0.5), ("m/b", "jb_p", 0.47),
+         ("m/a", "jb_h", 0), ("x", "F", 8.43)],
+        columns=["row", "column", "value"],
+    )
+    out = compare(reported, "T", values, by_construction_rows={"m"}).set_index(["row", "column"])
+    assert out.loc[("m", "mean"), "verdict"] == "match"  # on the rounding boundary
+    assert out.loc[("m", "sd"), "verdict"] == "differs"
+    assert out.loc[("m/a", "jb_p"), "verdict"] == "match"  # both clamped
+    assert out.loc[("m/b", "jb_p"), "verdict"] == "differs"  # 0.47 is not the 0.5 clamp
+    assert out.loc[("m/a", "jb_h"), "verdict"] == "not-reported"
+    assert out.loc[("x", "F"), "verdict"] == "match"  # garbled "84" read as 8.4, tol 0.05
+    assert out.loc[("m", "mean"), "kind"] == "by-construction"
+    assert out.loc[("x", "F"), "kind"] == "data"
