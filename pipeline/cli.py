@@ -74,7 +74,10 @@ def _summary(args: argparse.Namespace) -> None:
         "# Reported vs recomputed numbers, per table",
         "",
         f"Data: {args.data_label}. `by-construction` numbers are calibration targets of the "
-        "synthetic cohort: their agreement is no evidence.",
+        "synthetic cohort: their agreement is no evidence. On synthetic data, `data` numbers "
+        "that are functions of calibrated means and SDs (two-group ANOVA tables, Cohen's d) "
+        "inherit that calibration, so a difference there shows the thesis's numbers disagree "
+        "with each other, and an agreement shows nothing.",
         "",
         counts.to_markdown(index=False),
         "",

@@ -15,6 +15,7 @@ import pandas as pd
 
 from pipeline.precision import half_unit
 
+VERDICTS = ["match", "differs", "not-reported", "not-recomputed"]
 JB_CLAMPS = ("0.5", "1.0000e-03")  # MATLAB jbtest's bounds, printed when p is outside them
 COLUMNS = ["table", "row", "column", "printed", "status", "reported", "recomputed",
            "difference", "tolerance", "verdict", "kind"]
@@ -82,5 +83,6 @@ def summary(comparisons: pd.DataFrame) -> pd.DataFrame:
         comparisons.groupby(["table", "kind", "verdict"], sort=False)
         .size()
         .unstack(fill_value=0)
+        .reindex(columns=VERDICTS, fill_value=0)
         .reset_index()
     )
