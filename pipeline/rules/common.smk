@@ -20,6 +20,15 @@ else:
     TARGETS = None
     DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
 
+# Rules call the package through the shell, so Snakemake cannot see code changes by itself:
+# every job lists the package's sources and data as inputs and reruns when they change.
+PROJECT = Path(workflow.basedir)
+CODE = sorted(
+    str(p)
+    for pattern in ("analysis/*.py", "analysis/data/*.csv", "pipeline/*.py", "pipeline/*.yaml")
+    for p in PROJECT.glob(pattern)
+)
+
 TABLES = list(registry.tables())
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
 

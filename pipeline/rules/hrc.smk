@@ -5,6 +5,7 @@ if SYNTHETIC_HRC:
     rule synthetic_hrc:
         input:
             targets=TARGETS,
+            code=CODE,
         output:
             characters=HRC_CHARACTERS,
             questionnaire=HRC_QUESTIONNAIRE,
@@ -28,6 +29,7 @@ rule hrc_measures:
     input:
         characters=HRC_CHARACTERS,
         questionnaire=HRC_QUESTIONNAIRE,
+        code=CODE,
     output:
         "results/hrc/participant_measures.csv",
     params:

@@ -6,6 +6,7 @@ rule table:
         measures="results/hrc/participant_measures.csv",
         reported=config["reported"],
         targets=[TARGETS] if TARGETS else [],
+        code=CODE,
     output:
         md="reports/tables/{table}.md",
         tex="reports/tables/{table}.tex",
@@ -30,7 +31,8 @@ rule table:
 
 rule comparison_summary:
     input:
-        expand("reports/comparison/{table}.csv", table=TABLES),
+        comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
+        code=CODE,
     output:
         markdown="reports/comparison/summary.md",
         csv="reports/comparison/summary.csv",
@@ -42,5 +44,5 @@ rule comparison_summary:
     log:
         "logs/comparison_summary.log",
     shell:
-        "{params.python} -m pipeline summary --comparisons {input} --data-label '{params.label}'"
+        "{params.python} -m pipeline summary --comparisons {input.comparisons} --data-label '{params.label}'"
         " --csv {output.csv} --markdown {output.markdown} 2> {log} || (cat {log} >&2; exit 1)"
