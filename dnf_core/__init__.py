@@ -1,0 +1,30 @@
+"""Dynamic neural fields in numpy, batched for GA populations (Chapter 4).
+
+An architecture is data (COSIVINA's design): elements (fields, stimuli, kernels, memory
+traces) and connections between them; a ``Simulation`` advances P parameter sets x T trials
+in one call. No file I/O, no config: arrays and parameters in, arrays out.
+"""
+
+from dnf_core.architecture import Architecture, Connection
+from dnf_core.elements import GaussStimulus, MemoryTrace, MixtureKernel, NeuralField, gauss_kernel
+from dnf_core.kernels import axis_operator, gauss_profile, gauss_taps, kernel_range
+from dnf_core.readout import NO_DECISION, activation_at, best_candidate
+from dnf_core.simulation import Simulation
+
+__all__ = [
+    "NO_DECISION",
+    "Architecture",
+    "Connection",
+    "GaussStimulus",
+    "MemoryTrace",
+    "MixtureKernel",
+    "NeuralField",
+    "Simulation",
+    "activation_at",
+    "axis_operator",
+    "best_candidate",
+    "gauss_kernel",
+    "gauss_profile",
+    "gauss_taps",
+    "kernel_range",
+]

@@ -1,0 +1,256 @@
+"""The elements of a DNF architecture (COSIVINA's idea): fields, stimuli, kernels, memory.
+
+Every element is a keyword-only dataclass holding its parameters; ``init`` returns its
+state arrays and ``step`` updates them from its inputs. Parameters are scalars or arrays
+with a leading parameter-set axis ``P`` (a GA population); states have shape
+``(P, T, *field_shape)`` where ``T`` indexes independent trials.
+
+Step rule (COSIVINA's Simulator): elements step in the order they are listed, each once
+per step, reading the current outputs of their inputs. Listing stimuli, then a field,
+then its kernel gives ``u(k) = u(k-1) + dt/tau (-u + h + S(k) + L(k-1))`` with ``L(0) = 0``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from dnf_core.kernels import axis_operator, gauss_profile
+
+Param = float | np.ndarray
+Schedule = np.ndarray | Callable[[int], np.ndarray]
+
+
+def per_set(value: Param, n_sets: int, dtype) -> np.ndarray:
+    """A parameter as a (P,) array (a scalar applies to every parameter set)."""
+    arr = np.asarray(value, dtype=dtype)
+    if arr.ndim == 0:
+        return np.full(n_sets, arr, dtype=dtype)
+    if arr.shape != (n_sets,):
+        raise ValueError(f"parameter has shape {arr.shape}; expected () or ({n_sets},)")
+    return arr
+
+
+def _sigmoid(u: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    return 1.0 / (1.0 + np.exp(-beta * u))
+
+
+def _expand(values: np.ndarray, ndim: int) -> np.ndarray:
+    """(P,) -> (P, 1, 1[, 1]) to broadcast against (P, T, *shape)."""
+    return values.reshape(values.shape + (1,) * (ndim + 1))
+
+
+@dataclass(kw_only=True)
+class NeuralField:
+    """Amari field: tau du/dt = -u + h + sum(inputs); output f(u) = 1/(1+exp(-beta u)).
+
+    Euler step with COSIVINA's order: u starts at h, the update uses the inputs' current
+    outputs, the sigmoid threshold is 0.
+    """
+
+    name: str
+    shape: tuple[int, ...]
+    tau: Param
+    h: Param
+    beta: Param
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        tau, h, beta = (
+            _expand(per_set(v, n_sets, dtype), len(self.shape)) for v in (self.tau, self.h, self.beta)
+        )
+        u = np.broadcast_to(h, (n_sets, n_trials, *self.shape)).astype(dtype)
+        return {"activation": u, "output": _sigmoid(u, beta), "_tau": tau, "_h": h, "_beta": beta}
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        u = state["activation"]
+        total = state["_h"] - u
+        for value in inputs:
+            total = total + value
+        u += (dt / state["_tau"]) * total
+        state["output"] = _sigmoid(u, state["_beta"])
+
+
+@dataclass(kw_only=True)
+class GaussStimulus:
+    """Sum of Gaussian bumps, peak = amplitude (or integral = amplitude if normalized).
+
+    ``positions``: (..., K, ndim) 0-based cell coordinates (COSIVINA's 1-based position p
+    is p - 1 here), broadcastable to (P, T, K, ndim); or a function of the step number
+    returning such an array, to move the bumps every step. ``amplitude``: broadcastable to
+    (P, T, K), or a function of the step number. ``sigma``: (ndim,) or broadcastable to
+    (P, T, K, ndim). Circular bumps use the shorter way round (COSIVINA circularGauss).
+    """
+
+    name: str
+    shape: tuple[int, ...]
+    positions: Schedule
+    sigma: Param
+    amplitude: Schedule
+    circular: bool = True
+    normalized: bool = False
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        return {"output": self._render(0, (n_sets, n_trials), dtype)}
+
+    def _value(self, schedule: Schedule, time: int) -> np.ndarray:
+        return np.asarray(schedule(time) if callable(schedule) else schedule, dtype=float)
+
+    def _render(self, time: int, batch: tuple[int, int], dtype) -> np.ndarray:
+        pos = self._value(self.positions, time)
+        ndim = len(self.shape)
+        if pos.shape[-1] != ndim:
+            raise ValueError(f"{self.name}: positions end in {pos.shape[-1]} coordinates; field has {ndim}")
+        amp = self._value(self.amplitude, time)
+        sigma = np.broadcast_to(np.asarray(self.sigma, dtype=float), pos.shape)
+        pos = np.broadcast_to(pos, (*batch, *pos.shape[-2:]))
+        sigma = np.broadcast_to(sigma, pos.shape)
+        amp = np.broadcast_to(amp, pos.shape[:-1])
+        profiles = [
+            gauss_profile(pos[..., a], sigma[..., a], n, circular=self.circular)
+            for a, n in enumerate(self.shape)
+        ]
+        if self.normalized:
+            profiles = [p / np.where(p.sum(-1, keepdims=True) > 0, p.sum(-1, keepdims=True), 1) for p in profiles]
+        if ndim == 1:
+            out = np.einsum("...k,...kx->...x", amp, profiles[0])
+        elif ndim == 2:
+            out = np.matmul(np.swapaxes(profiles[0] * amp[..., None], -1, -2), profiles[1])
+        else:
+            raise ValueError("stimuli of 1 or 2 dimensions are supported")
+        return out.astype(dtype)
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        if callable(self.positions) or callable(self.amplitude):
+            out = state["output"]
+            state["output"] = self._render(time, out.shape[:2], out.dtype)
+
+
+@dataclass(kw_only=True)
+class MixtureKernel:
+    """Interaction kernel of Eq 4.2: w = c_gi + c_e G(s_e) - c_i G(s_i), applied to its input.
+
+    Output = c_e G_e * f - c_i G_i * f + c_gi sum(f), with the conventions of
+    ``dnf_core.kernels``. In 2D each Gaussian has its own cut-off and the two passes are
+    x then y (LateralInteractions2D); in 1D both Gaussians share the cut-off of the wider
+    one with non-zero amplitude (LateralInteractions1D). Output starts at 0. Used for
+    lateral interactions and for field-to-field couplings alike.
+    """
+
+    name: str
+    shape: tuple[int, ...]
+    c_e: Param
+    s_e: Param
+    c_i: Param = 0.0
+    s_i: Param = 1.0
+    c_gi: Param = 0.0
+    circular: bool = True
+    normalized: bool = True
+    cutoff: float = 5.0
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        c_e, s_e, c_i, s_i, c_gi = (
+            per_set(v, n_sets, float) for v in (self.c_e, self.s_e, self.c_i, self.s_i, self.c_gi)
+        )
+        state = {
+            "output": np.zeros((n_sets, n_trials, *self.shape), dtype=dtype),
+            "_c_gi": _expand(c_gi.astype(dtype), len(self.shape)),
+        }
+        opts = dict(cutoff=self.cutoff, circular=self.circular, normalized=self.normalized)
+        if len(self.shape) == 1:
+            (n,) = self.shape
+            reach = np.maximum((c_e != 0) * s_e, (c_i != 0) * s_i)
+            combined = c_e[:, None, None] * axis_operator(s_e, n, reach_sigma=reach, **opts) - c_i[
+                :, None, None
+            ] * axis_operator(s_i, n, reach_sigma=reach, **opts)
+            state["_matrix_t"] = np.swapaxes(combined, -1, -2).astype(dtype)  # (P, n, n)
+        elif len(self.shape) == 2:
+            ny, nx = self.shape
+            # x pass for both Gaussians in one product: f @ [c_e Mx_e^T, -c_i Mx_i^T]
+            mx = np.concatenate(
+                [
+                    c_e[:, None, None] * np.swapaxes(axis_operator(s_e, nx, **opts), -1, -2),
+                    -c_i[:, None, None] * np.swapaxes(axis_operator(s_i, nx, **opts), -1, -2),
+                ],
+                axis=-1,
+            )
+            # y pass: [My_e, My_i] @ [x-pass_e ; x-pass_i]
+            my = np.concatenate([axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1)
+            state["_mx"], state["_my"] = mx.astype(dtype), my.astype(dtype)
+        else:
+            raise ValueError("kernels of 1 or 2 dimensions are supported")
+        return state
+
+    @staticmethod
+    def apply(state: dict, f: np.ndarray) -> np.ndarray:
+        """The kernel of an initialised state applied to f of shape (P, T, *shape)."""
+        total = state["_c_gi"] * f.sum(axis=tuple(range(2, f.ndim)), keepdims=True)
+        if f.ndim == 3:
+            return np.matmul(f, state["_matrix_t"]) + total
+        n_sets, n_trials, ny, nx = f.shape
+        passed = np.matmul(f.reshape(n_sets, n_trials * ny, nx), state["_mx"])  # (P, T*ny, 2nx)
+        stacked = passed.reshape(n_sets, n_trials, ny, 2, nx).transpose(0, 3, 2, 1, 4)
+        stacked = stacked.reshape(n_sets, 2 * ny, n_trials * nx)
+        out = np.matmul(state["_my"], stacked).reshape(n_sets, ny, n_trials, nx).transpose(0, 2, 1, 3)
+        return out + total
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        (source,) = inputs
+        state["output"] = self.apply(state, source)
+
+
+def gauss_kernel(*, name: str, shape: tuple[int, ...], sigma: Param, amplitude: Param,
+                circular: bool = True, normalized: bool = True, cutoff: float = 5.0) -> MixtureKernel:
+    """A single Gaussian coupling (COSIVINA GaussKernel1D/2D): a mixture with only c_e."""
+    return MixtureKernel(name=name, shape=shape, c_e=amplitude, s_e=sigma, circular=circular,
+                         normalized=normalized, cutoff=cutoff)
+
+
+@dataclass(kw_only=True)
+class MemoryTrace:
+    """Memory trace P of a field output f, two rules:
+
+    - ``"cosivina"`` (COSIVINA MemoryTrace): ignores dt; where f > threshold,
+      P += (f - P)/tau_build, elsewhere P -= P/tau_decay, and only while some cell of that
+      field is above threshold (otherwise P is frozen).
+    - ``"smooth"`` (thesis Eq 4.3): tau_p dP/dt = lambda_build (f - P) f - lambda_decay P (1 - f),
+      Euler with dt, ``tau_build`` read as lambda_build, ``tau_decay`` as lambda_decay.
+    """
+
+    name: str
+    shape: tuple[int, ...]
+    tau_build: Param = 100.0
+    tau_decay: Param = 1000.0
+    threshold: Param = 0.5
+    rule: Literal["cosivina", "smooth"] = "cosivina"
+    tau_p: Param = 1.0
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        ndim = len(self.shape)
+        if self.rule not in ("cosivina", "smooth"):
+            raise ValueError(f"{self.name}: rule must be 'cosivina' or 'smooth', got {self.rule!r}")
+        build, decay, theta, tau_p = (
+            _expand(per_set(v, n_sets, dtype), ndim)
+            for v in (self.tau_build, self.tau_decay, self.threshold, self.tau_p)
+        )
+        return {
+            "output": np.zeros((n_sets, n_trials, *self.shape), dtype=dtype),
+            "_build": build, "_decay": decay, "_theta": theta, "_tau_p": tau_p,
+        }
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        (f,) = inputs
+        p = state["output"]
+        if self.rule == "cosivina":
+            active = f > state["_theta"]
+            any_active = active.any(axis=tuple(range(2, f.ndim)), keepdims=True)
+            change = np.where(active, (f - p) / state["_build"], -p / state["_decay"])
+            p += np.where(any_active, change, 0.0)
+        else:
+            rate = state["_build"] * (f - p) * f - state["_decay"] * p * (1 - f)
+            p += (dt / state["_tau_p"]) * rate
+
+
+Element = NeuralField | GaussStimulus | MixtureKernel | MemoryTrace
