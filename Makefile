@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 SNAKEMAKE := $(BIN)/snakemake --cores $(CORES)
 
-.PHONY: reproduce test env lint dry-run ci-run jb-table clean
+.PHONY: reproduce test env lint dry-run ci-run jb-table bench clean
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -33,6 +33,9 @@ ci-run: $(STAMP)  ## a real run on the small test config
 
 jb-table: $(STAMP)  ## regenerate analysis/data/jb_critical_values.csv (about 2 minutes)
 	$(BIN)/python scripts/make_jb_table.py
+
+bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA port (about 1 minute)
+	$(BIN)/python -m benchmarks.bench_field_steps
 
 clean:  ## remove generated outputs (not the environment)
 	rm -rf reports/tables reports/comparison results logs data/raw/synthetic

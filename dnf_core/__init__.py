@@ -8,6 +8,7 @@ in one call. No file I/O, no config: arrays and parameters in, arrays out.
 from dnf_core.architecture import Architecture, Connection
 from dnf_core.elements import GaussStimulus, MemoryTrace, MixtureKernel, NeuralField, gauss_kernel
 from dnf_core.kernels import axis_operator, gauss_profile, gauss_taps, kernel_range
+from dnf_core.parallel import ShardedSimulation, split_sets
 from dnf_core.readout import NO_DECISION, activation_at, best_candidate
 from dnf_core.simulation import Simulation
 
@@ -19,6 +20,7 @@ __all__ = [
     "MemoryTrace",
     "MixtureKernel",
     "NeuralField",
+    "ShardedSimulation",
     "Simulation",
     "activation_at",
     "axis_operator",
@@ -27,4 +29,5 @@ __all__ = [
     "gauss_profile",
     "gauss_taps",
     "kernel_range",
+    "split_sets",
 ]

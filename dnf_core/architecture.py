@@ -33,7 +33,9 @@ class Architecture:
         for c in self.connections:
             for end in (c.source, c.target):
                 if end not in by_name:
-                    raise ValueError(f"connection {c.source} -> {c.target}: unknown element {end!r}")
+                    raise ValueError(
+                        f"connection {c.source} -> {c.target}: unknown element {end!r}"
+                    )
             if tuple(by_name[c.source].shape) != tuple(by_name[c.target].shape):
                 raise ValueError(
                     f"connection {c.source} -> {c.target}: shapes {by_name[c.source].shape} and "

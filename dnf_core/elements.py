@@ -21,6 +21,7 @@ import numpy as np
 from dnf_core.kernels import axis_operator, gauss_profile
 
 Param = float | np.ndarray
+CHUNK = 16  # parameter sets per kernel product (cache-sized operands)
 Schedule = np.ndarray | Callable[[int], np.ndarray]
 
 
@@ -34,8 +35,14 @@ def per_set(value: Param, n_sets: int, dtype) -> np.ndarray:
     return arr
 
 
-def _sigmoid(u: np.ndarray, beta: np.ndarray) -> np.ndarray:
-    return 1.0 / (1.0 + np.exp(-beta * u))
+def _sigmoid(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """1/(1+exp(-beta u)) computed as (1 + tanh(beta u / 2)) / 2 in place: the same
+    function (equal to rounding), in fewer passes over memory."""
+    np.multiply(u, half_beta, out=out)
+    np.tanh(out, out=out)
+    out *= 0.5
+    out += 0.5
+    return out
 
 
 def _expand(values: np.ndarray, ndim: int) -> np.ndarray:
@@ -59,18 +66,32 @@ class NeuralField:
 
     def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
         tau, h, beta = (
-            _expand(per_set(v, n_sets, dtype), len(self.shape)) for v in (self.tau, self.h, self.beta)
+            _expand(per_set(v, n_sets, dtype), len(self.shape))
+            for v in (self.tau, self.h, self.beta)
         )
         u = np.broadcast_to(h, (n_sets, n_trials, *self.shape)).astype(dtype)
-        return {"activation": u, "output": _sigmoid(u, beta), "_tau": tau, "_h": h, "_beta": beta}
+        output = np.empty_like(u)
+        _sigmoid(u, beta / 2, out=output)
+        return {
+            "activation": u,
+            "output": output,
+            "_tau": tau,
+            "_h": h,
+            "_half_beta": beta / 2,
+            "_rate": np.empty_like(tau),
+            "_buffer": np.empty_like(u),
+        }
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
-        u = state["activation"]
-        total = state["_h"] - u
+        """In place (arrays are reused: copy an output to keep it)."""
+        u, total = state["activation"], state["_buffer"]
+        np.subtract(state["_h"], u, out=total)
         for value in inputs:
-            total = total + value
-        u += (dt / state["_tau"]) * total
-        state["output"] = _sigmoid(u, state["_beta"])
+            total += value
+        np.divide(dt, state["_tau"], out=state["_rate"])
+        total *= state["_rate"]
+        u += total
+        _sigmoid(u, state["_half_beta"], out=state["output"])
 
 
 @dataclass(kw_only=True)
@@ -102,7 +123,9 @@ class GaussStimulus:
         pos = self._value(self.positions, time)
         ndim = len(self.shape)
         if pos.shape[-1] != ndim:
-            raise ValueError(f"{self.name}: positions end in {pos.shape[-1]} coordinates; field has {ndim}")
+            raise ValueError(
+                f"{self.name}: positions end in {pos.shape[-1]} coordinates; field has {ndim}"
+            )
         amp = self._value(self.amplitude, time)
         sigma = np.broadcast_to(np.asarray(self.sigma, dtype=float), pos.shape)
         pos = np.broadcast_to(pos, (*batch, *pos.shape[-2:]))
@@ -113,7 +136,10 @@ class GaussStimulus:
             for a, n in enumerate(self.shape)
         ]
         if self.normalized:
-            profiles = [p / np.where(p.sum(-1, keepdims=True) > 0, p.sum(-1, keepdims=True), 1) for p in profiles]
+            profiles = [
+                p / np.where(p.sum(-1, keepdims=True) > 0, p.sum(-1, keepdims=True), 1)
+                for p in profiles
+            ]
         if ndim == 1:
             out = np.einsum("...k,...kx->...x", amp, profiles[0])
         elif ndim == 2:
@@ -177,35 +203,62 @@ class MixtureKernel:
                 axis=-1,
             )
             # y pass: [My_e, My_i] @ [x-pass_e ; x-pass_i]
-            my = np.concatenate([axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1)
+            my = np.concatenate(
+                [axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1
+            )
             state["_mx"], state["_my"] = mx.astype(dtype), my.astype(dtype)
         else:
             raise ValueError("kernels of 1 or 2 dimensions are supported")
         return state
 
     @staticmethod
-    def apply(state: dict, f: np.ndarray) -> np.ndarray:
+    def apply(state: dict, f: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """The kernel of an initialised state applied to f of shape (P, T, *shape)."""
         total = state["_c_gi"] * f.sum(axis=tuple(range(2, f.ndim)), keepdims=True)
         if f.ndim == 3:
-            return np.matmul(f, state["_matrix_t"]) + total
+            out = np.matmul(f, state["_matrix_t"], out=out)
+            out += total
+            return out
         n_sets, n_trials, ny, nx = f.shape
-        passed = np.matmul(f.reshape(n_sets, n_trials * ny, nx), state["_mx"])  # (P, T*ny, 2nx)
-        stacked = passed.reshape(n_sets, n_trials, ny, 2, nx).transpose(0, 3, 2, 1, 4)
-        stacked = stacked.reshape(n_sets, 2 * ny, n_trials * nx)
-        out = np.matmul(state["_my"], stacked).reshape(n_sets, ny, n_trials, nx).transpose(0, 2, 1, 3)
-        return out + total
+        if out is None:
+            out = np.empty_like(f)
+        mx, my = state["_mx"], state["_my"]
+        # a few parameter sets at a time keep the operands in cache (about 20% faster at P=200)
+        for start in range(0, n_sets, CHUNK):
+            part = slice(start, start + CHUNK)
+            passed = np.matmul(f[part].reshape(-1, n_trials * ny, nx), mx[part])  # (p, T*ny, 2nx)
+            passed = passed.reshape(-1, n_trials, ny, 2 * nx)
+            exc = np.matmul(my[part, None, :, :ny], passed[..., :nx])
+            exc += np.matmul(my[part, None, :, ny:], passed[..., nx:])
+            out[part] = exc
+        out += total
+        return out
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
         (source,) = inputs
-        state["output"] = self.apply(state, source)
+        self.apply(state, source, out=state["output"])
 
 
-def gauss_kernel(*, name: str, shape: tuple[int, ...], sigma: Param, amplitude: Param,
-                circular: bool = True, normalized: bool = True, cutoff: float = 5.0) -> MixtureKernel:
+def gauss_kernel(
+    *,
+    name: str,
+    shape: tuple[int, ...],
+    sigma: Param,
+    amplitude: Param,
+    circular: bool = True,
+    normalized: bool = True,
+    cutoff: float = 5.0,
+) -> MixtureKernel:
     """A single Gaussian coupling (COSIVINA GaussKernel1D/2D): a mixture with only c_e."""
-    return MixtureKernel(name=name, shape=shape, c_e=amplitude, s_e=sigma, circular=circular,
-                         normalized=normalized, cutoff=cutoff)
+    return MixtureKernel(
+        name=name,
+        shape=shape,
+        c_e=amplitude,
+        s_e=sigma,
+        circular=circular,
+        normalized=normalized,
+        cutoff=cutoff,
+    )
 
 
 @dataclass(kw_only=True)
@@ -237,7 +290,10 @@ class MemoryTrace:
         )
         return {
             "output": np.zeros((n_sets, n_trials, *self.shape), dtype=dtype),
-            "_build": build, "_decay": decay, "_theta": theta, "_tau_p": tau_p,
+            "_build": build,
+            "_decay": decay,
+            "_theta": theta,
+            "_tau_p": tau_p,
         }
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:

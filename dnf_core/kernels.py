@@ -20,7 +20,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def kernel_range(sigma: np.ndarray, cutoff: float, size: int, circular: bool) -> tuple[np.ndarray, np.ndarray]:
+def kernel_range(
+    sigma: np.ndarray, cutoff: float, size: int, circular: bool
+) -> tuple[np.ndarray, np.ndarray]:
     """Left and right kernel extent in cells for each sigma (COSIVINA computeKernelRange)."""
     reach = np.ceil(np.asarray(sigma, dtype=float) * cutoff).astype(int)
     if circular:
@@ -63,13 +65,17 @@ def axis_operator(
     diff = n[:, None] - n[None, :]  # (size, size): n - j
     lo, hi = left[:, None, None], right[:, None, None]
     if circular:
-        offset = np.mod(diff[None] + lo, size) - lo  # the one d in [-left, right] with n-d = j mod N
+        offset = (
+            np.mod(diff[None] + lo, size) - lo
+        )  # the one d in [-left, right] with n-d = j mod N
     else:
         offset = np.broadcast_to(diff, (sigma.size, size, size))
     inside = (offset >= -lo) & (offset <= hi)
     s = sigma[:, None, None]
     with np.errstate(divide="ignore", invalid="ignore"):
-        values = np.where(s > 0, np.exp(-0.5 * offset**2 / np.where(s > 0, s, 1.0) ** 2), offset == 0)
+        values = np.where(
+            s > 0, np.exp(-0.5 * offset**2 / np.where(s > 0, s, 1.0) ** 2), offset == 0
+        )
     matrix = np.where(inside, values, 0.0)
     if normalized:
         # sum of the truncated taps (independent of borders): offsets -left..right
@@ -101,4 +107,6 @@ def gauss_profile(
     else:
         d = np.abs(cells - positions)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(sigma > 0, np.exp(-0.5 * d**2 / np.where(sigma > 0, sigma, 1.0) ** 2), d == 0)
+        return np.where(
+            sigma > 0, np.exp(-0.5 * d**2 / np.where(sigma > 0, sigma, 1.0) ** 2), d == 0
+        )

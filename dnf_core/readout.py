@@ -13,7 +13,7 @@ def activation_at(field: np.ndarray, locations: np.ndarray) -> np.ndarray:
     Locations are 0-based cells; fractional ones are rounded to the nearest cell and
     clipped to the field.
     """
-    shape = field.shape[-locations.shape[-1]:]
+    shape = field.shape[-locations.shape[-1] :]
     cells = np.clip(np.rint(locations).astype(int), 0, np.array(shape) - 1)
     batch = field.shape[: field.ndim - len(shape)]
     flat = field.reshape(*batch, -1)
@@ -22,7 +22,9 @@ def activation_at(field: np.ndarray, locations: np.ndarray) -> np.ndarray:
     return np.take_along_axis(flat, index, axis=-1)
 
 
-def best_candidate(values: np.ndarray, threshold: float = 0.0, valid: np.ndarray | None = None) -> np.ndarray:
+def best_candidate(
+    values: np.ndarray, threshold: float = 0.0, valid: np.ndarray | None = None
+) -> np.ndarray:
     """Index of the candidate with the highest value above threshold, along the last axis;
     ``NO_DECISION`` (-1) where none is above it. ``valid`` masks candidates out (False)."""
     values = np.asarray(values, dtype=float)

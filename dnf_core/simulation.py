@@ -37,7 +37,8 @@ class Simulation:
         """(Re)initialise every element: fields at h, kernels and traces at 0."""
         self.time = 0
         self.states = {
-            e.name: e.init(self.n_sets, self.n_trials, self.dtype) for e in self.architecture.elements
+            e.name: e.init(self.n_sets, self.n_trials, self.dtype)
+            for e in self.architecture.elements
         }
 
     def step(self) -> None:

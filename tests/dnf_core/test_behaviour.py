@@ -12,6 +12,7 @@ from dnf_core import (
     GaussStimulus,
     MixtureKernel,
     NeuralField,
+    ShardedSimulation,
     Simulation,
     activation_at,
     axis_operator,
@@ -23,12 +24,16 @@ SHAPE = (100,)
 
 
 def one_field(kernel: MixtureKernel, positions, amplitudes, h=-5.0, tau=10.0):
-    stimulus = GaussStimulus(name="s", shape=SHAPE, positions=positions, sigma=4,
-                             amplitude=amplitudes)
+    stimulus = GaussStimulus(
+        name="s", shape=SHAPE, positions=positions, sigma=4, amplitude=amplitudes
+    )
     arch = Architecture(
         elements=[stimulus, NeuralField(name="u", shape=SHAPE, tau=tau, h=h, beta=4), kernel],
-        connections=[Connection(source="s", target="u"), Connection(source="u", target="k"),
-                     Connection(source="k", target="u")],
+        connections=[
+            Connection(source="s", target="u"),
+            Connection(source="u", target="k"),
+            Connection(source="k", target="u"),
+        ],
     )
     return Simulation(arch)
 
@@ -87,24 +92,42 @@ def test_detection_field_peaks_only_where_input_is_strong():
 def test_batch_of_parameter_sets_and_trials_equals_single_runs():
     rng = np.random.default_rng(4)
     n_sets, n_trials, shape = 5, 3, (20, 30)
-    params = dict(tau=rng.uniform(5, 30, n_sets), h=rng.uniform(-6, -2, n_sets),
-                  beta=rng.uniform(1, 6, n_sets), c_e=rng.uniform(5, 30, n_sets),
-                  s_e=rng.uniform(1, 4, n_sets), c_i=rng.uniform(0, 20, n_sets),
-                  s_i=rng.uniform(4, 9, n_sets), c_gi=rng.uniform(-1, 0, n_sets))
+    params = dict(
+        tau=rng.uniform(5, 30, n_sets),
+        h=rng.uniform(-6, -2, n_sets),
+        beta=rng.uniform(1, 6, n_sets),
+        c_e=rng.uniform(5, 30, n_sets),
+        s_e=rng.uniform(1, 4, n_sets),
+        c_i=rng.uniform(0, 20, n_sets),
+        s_i=rng.uniform(4, 9, n_sets),
+        c_gi=rng.uniform(-1, 0, n_sets),
+    )
     positions = rng.uniform(0, 19, (1, n_trials, 3, 2))
 
     def build(sel, pos):
         p = {k: v[sel] for k, v in params.items()}
         return Architecture(
             elements=[
-                GaussStimulus(name="s", shape=shape, positions=pos, sigma=2, amplitude=6,
-                              circular=False),
+                GaussStimulus(
+                    name="s", shape=shape, positions=pos, sigma=2, amplitude=6, circular=False
+                ),
                 NeuralField(name="u", shape=shape, tau=p["tau"], h=p["h"], beta=p["beta"]),
-                MixtureKernel(name="k", shape=shape, c_e=p["c_e"], s_e=p["s_e"], c_i=p["c_i"],
-                              s_i=p["s_i"], c_gi=p["c_gi"], circular=False),
+                MixtureKernel(
+                    name="k",
+                    shape=shape,
+                    c_e=p["c_e"],
+                    s_e=p["s_e"],
+                    c_i=p["c_i"],
+                    s_i=p["s_i"],
+                    c_gi=p["c_gi"],
+                    circular=False,
+                ),
             ],
-            connections=[Connection(source="s", target="u"), Connection(source="u", target="k"),
-                         Connection(source="k", target="u")],
+            connections=[
+                Connection(source="s", target="u"),
+                Connection(source="u", target="k"),
+                Connection(source="k", target="u"),
+            ],
         )
 
     batch = Simulation(build(slice(None), positions), n_sets=n_sets, n_trials=n_trials)
@@ -113,8 +136,12 @@ def test_batch_of_parameter_sets_and_trials_equals_single_runs():
         for t in range(n_trials):
             single = Simulation(build(slice(i, i + 1), positions[:, t : t + 1]))
             single.run(60)
-            np.testing.assert_allclose(batch.get("u", "activation")[i, t],
-                                       single.get("u", "activation")[0, 0], rtol=0, atol=1e-12)
+            np.testing.assert_allclose(
+                batch.get("u", "activation")[i, t],
+                single.get("u", "activation")[0, 0],
+                rtol=0,
+                atol=1e-12,
+            )
 
 
 def test_readout():
@@ -156,12 +183,18 @@ def test_zero_padded_operator_is_symmetric_with_unit_interior_rows(sigma, size):
 
 
 @settings(max_examples=25, deadline=None)
-@given(s_e=st.floats(0.5, 5), s_i=st.floats(0.5, 8), c_e=st.floats(0, 30), c_i=st.floats(0, 30),
-       c_gi=st.floats(-2, 0))
+@given(
+    s_e=st.floats(0.5, 5),
+    s_i=st.floats(0.5, 8),
+    c_e=st.floats(0, 30),
+    c_i=st.floats(0, 30),
+    c_gi=st.floats(-2, 0),
+)
 def test_2d_kernel_of_a_centred_impulse_is_mirror_symmetric(s_e, s_i, c_e, c_i, c_gi):
     shape = (21, 31)
-    kernel = MixtureKernel(name="k", shape=shape, c_e=c_e, s_e=s_e, c_i=c_i, s_i=s_i, c_gi=c_gi,
-                           circular=False)
+    kernel = MixtureKernel(
+        name="k", shape=shape, c_e=c_e, s_e=s_e, c_i=c_i, s_i=s_i, c_gi=c_gi, circular=False
+    )
     state = kernel.init(1, 1, np.float64)
     impulse = np.zeros((1, 1, *shape))
     impulse[0, 0, 10, 15] = 1.0
@@ -171,3 +204,40 @@ def test_2d_kernel_of_a_centred_impulse_is_mirror_symmetric(s_e, s_i, c_e, c_i, 
     # normalised Gaussians: the local part integrates to c_e - c_i where nothing is cut off
     if 5 * max(s_e, s_i) < 10:
         assert (w - c_gi).sum() == pytest.approx(c_e - c_i, abs=1e-9)
+
+
+def test_sharded_simulation_equals_one_simulation():
+    rng = np.random.default_rng(9)
+    n_sets, shape = 7, (12, 16)
+    arch = Architecture(
+        elements=[
+            GaussStimulus(
+                name="s",
+                shape=shape,
+                positions=lambda k: np.array([[[[5, k % 16]]]]),
+                sigma=2,
+                amplitude=5,
+            ),
+            NeuralField(name="u", shape=shape, tau=rng.uniform(5, 20, n_sets), h=-4, beta=4),
+            MixtureKernel(
+                name="k",
+                shape=shape,
+                c_e=rng.uniform(5, 20, n_sets),
+                s_e=2,
+                c_i=rng.uniform(0, 10, n_sets),
+                s_i=5,
+                c_gi=-0.2,
+            ),
+        ],
+        connections=[
+            Connection(source="s", target="u"),
+            Connection(source="u", target="k"),
+            Connection(source="k", target="u"),
+        ],
+    )
+    whole = Simulation(arch, n_sets=n_sets, n_trials=2)
+    expected = whole.run(30, record=["u.activation"], every=10)["u.activation"]
+    sharded = ShardedSimulation(arch, n_sets=n_sets, n_trials=2, shards=3)
+    got = sharded.run(30, record=["u.activation"], every=10)["u.activation"]
+    np.testing.assert_array_equal(got, expected)
+    np.testing.assert_array_equal(sharded.get("u", "activation"), whole.get("u", "activation"))

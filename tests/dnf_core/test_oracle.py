@@ -31,14 +31,17 @@ def test_kernel_taps(variant, part, sigma, amplitude):
     for axis, size, scale in (("X", 60, amplitude), ("Y", 40, 1)):
         left, right = kernel_range(np.array([sigma]), 5, size, circular)
         taps = scale * gauss_taps(sigma, int(left[0]), int(right[0]), normalized=True)
-        np.testing.assert_allclose(taps, load(f"kernel_{variant}_{part}{axis}.csv"), rtol=0, atol=1e-13)
+        np.testing.assert_allclose(
+            taps, load(f"kernel_{variant}_{part}{axis}.csv"), rtol=0, atol=1e-13
+        )
 
 
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_static_stimulus_sum(variant):
     sim = Simulation(field_2d(variant))
-    np.testing.assert_allclose(sim.get("fixed")[0, 0], load(f"stim_{variant}_static_sum.csv"),
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        sim.get("fixed")[0, 0], load(f"stim_{variant}_static_sum.csv"), rtol=0, atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("variant", VARIANTS)
@@ -46,8 +49,12 @@ def test_field_trace_2d(variant):
     sim = Simulation(field_2d(variant))
     for step in (50, 100, 200):
         sim.run(step - sim.time)
-        np.testing.assert_allclose(sim.get("u", "activation")[0, 0],
-                                   load(f"u_{variant}_step{step:03d}.csv"), rtol=0, atol=1e-10)
+        np.testing.assert_allclose(
+            sim.get("u", "activation")[0, 0],
+            load(f"u_{variant}_step{step:03d}.csv"),
+            rtol=0,
+            atol=1e-10,
+        )
     u = sim.get("u", "activation")[0, 0]
     if variant == "circ":  # the README's fingerprint
         assert u.max() == pytest.approx(0.367056, abs=5e-7)
@@ -72,10 +79,12 @@ def test_step_one_rule_is_caught_at_step_50():
 def test_memory_trace_1d():
     sim = Simulation(field_1d_memory())
     record = sim.run(500, record=["u.activation", "memory"], every=50)
-    np.testing.assert_allclose(record["u.activation"][:, 0, 0], load("mt_u_every50.csv"),
-                               rtol=0, atol=1e-10)
-    np.testing.assert_allclose(record["memory.output"][:, 0, 0], load("mt_mem_every50.csv"),
-                               rtol=0, atol=1e-10)
+    np.testing.assert_allclose(
+        record["u.activation"][:, 0, 0], load("mt_u_every50.csv"), rtol=0, atol=1e-10
+    )
+    np.testing.assert_allclose(
+        record["memory.output"][:, 0, 0], load("mt_mem_every50.csv"), rtol=0, atol=1e-10
+    )
 
 
 def test_float32_stays_within_stated_tolerance():
@@ -83,6 +92,6 @@ def test_float32_stays_within_stated_tolerance():
     sim = Simulation(field_2d("circ"), dtype=np.float32)
     sim.run(200)
     assert sim.get("u", "activation").dtype == np.float32
-    np.testing.assert_allclose(sim.get("u", "activation")[0, 0], load("u_circ_step200.csv"),
-                               rtol=0, atol=1e-4)
-
+    np.testing.assert_allclose(
+        sim.get("u", "activation")[0, 0], load("u_circ_step200.csv"), rtol=0, atol=1e-4
+    )
