@@ -1,7 +1,7 @@
 """Command line of the pipeline; the Snakemake rules call these steps one by one.
 
-    hrc-pipeline --help
-    hrc-pipeline table --help
+hrc-pipeline --help
+hrc-pipeline table --help
 """
 
 from __future__ import annotations
@@ -55,8 +55,9 @@ def _table(args: argparse.Namespace) -> None:
     entry = registry.entry(args.id)
     measures = pd.read_csv(args.measures)
     built = build(entry, measures, args.alpha)
-    write_all(args.id, caption_with_source(entry["caption"], args.data_label), built,
-              Path(args.prefix))
+    write_all(
+        args.id, caption_with_source(entry["caption"], args.data_label), built, Path(args.prefix)
+    )
     reported = comparison.read_reported(args.reported)
     result = comparison.compare(
         reported, entry["reported"], built.values, _calibrated_rows(args.targets, entry["reported"])
@@ -83,8 +84,9 @@ def _summary(args: argparse.Namespace) -> None:
         "",
         "## Numbers that differ",
         "",
-        differs[["table", "row", "column", "printed", "recomputed", "tolerance", "kind"]]
-        .to_markdown(index=False, floatfmt=".6g")
+        differs[
+            ["table", "row", "column", "printed", "recomputed", "tolerance", "kind"]
+        ].to_markdown(index=False, floatfmt=".6g")
         if not differs.empty
         else "None.",
         "",
@@ -108,8 +110,12 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("synthesise-hrc", help="write the seeded synthetic HRC cohort (Chapter 5)")
     p.add_argument("--targets", required=True, help="calibration targets YAML")
     p.add_argument("--n-participants", type=int, default=40, help="per experiment (default 40)")
-    p.add_argument("--correlation", type=float, default=0.5,
-                   help="within-subject correlation of the two conditions (default 0.5)")
+    p.add_argument(
+        "--correlation",
+        type=float,
+        default=0.5,
+        help="within-subject correlation of the two conditions (default 0.5)",
+    )
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--characters", required=True, help="output hrc_characters.csv")
     p.add_argument("--questionnaire", required=True, help="output questionnaire_items.csv")

@@ -17,8 +17,19 @@ from pipeline.precision import half_unit
 
 VERDICTS = ["match", "differs", "not-reported", "not-recomputed"]
 JB_CLAMPS = ("0.5", "1.0000e-03")  # MATLAB jbtest's bounds, printed when p is outside them
-COLUMNS = ["table", "row", "column", "printed", "status", "reported", "recomputed",
-           "difference", "tolerance", "verdict", "kind"]
+COLUMNS = [
+    "table",
+    "row",
+    "column",
+    "printed",
+    "status",
+    "reported",
+    "recomputed",
+    "difference",
+    "tolerance",
+    "verdict",
+    "kind",
+]
 
 
 def compare(

@@ -14,7 +14,9 @@ from pipeline.errors import InputError
 
 
 def schema() -> dict:
-    return json.loads(resources.files("pipeline").joinpath("schemas/config.schema.json").read_text())
+    return json.loads(
+        resources.files("pipeline").joinpath("schemas/config.schema.json").read_text()
+    )
 
 
 def validate(config: Mapping, source: str) -> None:
@@ -32,9 +34,19 @@ def validate(config: Mapping, source: str) -> None:
 
 
 def _expected(err: jsonschema.ValidationError) -> str:
-    parts = [f"{k} {err.schema[k]}" for k in ("type", "minimum", "maximum", "exclusiveMinimum",
-                                              "exclusiveMaximum", "const", "enum")
-             if k in err.schema]
+    parts = [
+        f"{k} {err.schema[k]}"
+        for k in (
+            "type",
+            "minimum",
+            "maximum",
+            "exclusiveMinimum",
+            "exclusiveMaximum",
+            "const",
+            "enum",
+        )
+        if k in err.schema
+    ]
     if "properties" in err.schema:
         parts.append(f"keys {sorted(err.schema['properties'])}")
     return ", ".join(parts) or "a value of the documented form"

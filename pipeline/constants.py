@@ -73,6 +73,7 @@ def blocks_of(character: str) -> int:
     """Blocks needed to form a character: one per lit segment."""
     return len(SEGMENTS_OF_CHARACTER[character])
 
+
 # Printed decimals of (mean, SD) per measure in the thesis's descriptive tables.
 MEASURE_DECIMALS = MappingProxyType(
     {

@@ -74,8 +74,10 @@ QUESTIONNAIRE_SCHEMA = pa.DataFrameSchema(
     },
     checks=[
         pa.Check(
-            lambda df: (df["instrument"] != "godspeed")
-            | df["score"].between(*GODSPEED_SCALE) & (df["score"] % 1 == 0),
+            lambda df: (
+                (df["instrument"] != "godspeed")
+                | df["score"].between(*GODSPEED_SCALE) & (df["score"] % 1 == 0)
+            ),
             error=f"a whole Godspeed score from {GODSPEED_SCALE[0]} to {GODSPEED_SCALE[1]}",
         ),
         pa.Check(
@@ -83,8 +85,10 @@ QUESTIONNAIRE_SCHEMA = pa.DataFrameSchema(
             error=f"a Godspeed dimension, one of {list(GODSPEED_ITEMS)}",
         ),
         pa.Check(
-            lambda df: (df["instrument"] != "godspeed")
-            | (df["item"] <= df["dimension"].map(GODSPEED_ITEMS).fillna(0)),
+            lambda df: (
+                (df["instrument"] != "godspeed")
+                | (df["item"] <= df["dimension"].map(GODSPEED_ITEMS).fillna(0))
+            ),
             error="a Godspeed item number within its dimension "
             + ", ".join(f"{k} 1-{v}" for k, v in GODSPEED_ITEMS.items()),
         ),
@@ -125,12 +129,12 @@ def _describe(path: Path, failures: pd.DataFrame, frame: pd.DataFrame) -> list[s
             key = _schema_for(frame).unique
             messages.append(f"{path}: columns {key}: duplicate keys at {rows}; expected each once")
             continue
-        found = ", ".join(
-            sorted({str(frame.at[i, column]) for i in group["index"].dropna()})[:5]
-        )
+        found = ", ".join(sorted({str(frame.at[i, column]) for i in group["index"].dropna()})[:5])
         if check.startswith("coerce_dtype") or check.startswith("dtype"):
             expected = check.split("(", 1)[-1].rstrip(")").strip("'")
-            messages.append(f"{path}: column {column!r}: {rows}: expected {expected}, found {found}")
+            messages.append(
+                f"{path}: column {column!r}: {rows}: expected {expected}, found {found}"
+            )
         elif check == "not_nullable":
             messages.append(f"{path}: column {column!r}: {rows}: empty values; expected a value")
         else:

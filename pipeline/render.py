@@ -4,8 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
-
 from pipeline.io import write_csv, write_text
 from pipeline.tables import BuiltTable
 
@@ -55,6 +53,3 @@ def write_all(table_id: str, caption: str, built: BuiltTable, prefix: Path) -> N
 
 def caption_with_source(caption: str, data_label: str) -> str:
     return f"{caption} Data: {data_label}."
-
-
-

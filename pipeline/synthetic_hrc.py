@@ -20,7 +20,13 @@ import numpy as np
 import pandas as pd
 
 from pipeline.calibrate import Target, calibrate, standardise
-from pipeline.constants import GODSPEED_ITEMS, GODSPEED_SCALE, HRC_CHARACTERS, HRC_CONDITIONS, blocks_of
+from pipeline.constants import (
+    GODSPEED_ITEMS,
+    GODSPEED_SCALE,
+    HRC_CHARACTERS,
+    HRC_CONDITIONS,
+    blocks_of,
+)
 from pipeline.precision import half_unit
 
 TIME_STEP = 0.1  # seconds: the resolution completion times are written with
@@ -46,7 +52,7 @@ def reachable_shares() -> np.ndarray:
     sizes, weights, denominator = _share_weights()
     reachable = np.zeros(weights @ sizes + 1, dtype=bool)
     reachable[0] = True
-    for n_c, w_c in zip(sizes, weights):
+    for n_c, w_c in zip(sizes, weights, strict=False):
         stage = np.zeros_like(reachable)
         for k in range(n_c + 1):
             stage[k * w_c :] |= reachable[: reachable.size - k * w_c]
@@ -63,7 +69,7 @@ def robot_blocks_for_share(share: float, rng: np.random.Generator) -> np.ndarray
     cost = np.full(size, np.inf)
     cost[0] = 0.0
     choices = []
-    for n_c, w_c in zip(sizes, weights):
+    for n_c, w_c in zip(sizes, weights, strict=False):
         stage, choice = np.full(size, np.inf), np.zeros(size, dtype=int)
         for k in range(n_c + 1):
             step = (k / n_c - share) ** 2 + 1e-9 * rng.random()
@@ -203,25 +209,60 @@ def simulate_hrc(
                 conflicts = rng.multinomial(int(values["conflicts"][p, j]), blocks / blocks.sum())
                 for c, character in enumerate(HRC_CHARACTERS):
                     characters.append(
-                        (experiment, participant, condition, session, int(order[c]) + 1,
-                         character, int(blocks[c]), int(robot[c]), round(float(time_s[c]), 1),
-                         int(conflicts[c]))
+                        (
+                            experiment,
+                            participant,
+                            condition,
+                            session,
+                            int(order[c]) + 1,
+                            character,
+                            int(blocks[c]),
+                            int(robot[c]),
+                            round(float(time_s[c]), 1),
+                            int(conflicts[c]),
+                        )
                     )
                 for dimension, n_items in GODSPEED_ITEMS.items():
                     scores = _likert_items(values[dimension][p, j], n_items, rng)
                     for item, score in enumerate(scores, start=1):
                         items.append(
-                            (experiment, participant, condition, session, "godspeed",
-                             dimension, item, int(score))
+                            (
+                                experiment,
+                                participant,
+                                condition,
+                                session,
+                                "godspeed",
+                                dimension,
+                                item,
+                                int(score),
+                            )
                         )
     hrc = pd.DataFrame(
         characters,
-        columns=["experiment", "participant", "condition", "session_order", "character_order",
-                 "character", "blocks_total", "blocks_robot", "time_s", "conflicts"],
+        columns=[
+            "experiment",
+            "participant",
+            "condition",
+            "session_order",
+            "character_order",
+            "character",
+            "blocks_total",
+            "blocks_robot",
+            "time_s",
+            "conflicts",
+        ],
     ).sort_values(["experiment", "participant", "session_order", "character_order"])
     questionnaire = pd.DataFrame(
         items,
-        columns=["experiment", "participant", "condition", "trial", "instrument", "dimension",
-                 "item", "score"],
+        columns=[
+            "experiment",
+            "participant",
+            "condition",
+            "trial",
+            "instrument",
+            "dimension",
+            "item",
+            "score",
+        ],
     )
     return hrc.reset_index(drop=True), questionnaire

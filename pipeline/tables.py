@@ -46,7 +46,9 @@ def format_p(p: float, bound: str | None = None) -> str:
     return f"{p:.4f}" if p >= 1e-4 else f"{p:.4e}"
 
 
-def normality_effect(measures: pd.DataFrame, experiment: str, items: list[str], alpha: float) -> BuiltTable:
+def normality_effect(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
     """Tables 5.1, 5.3, 5.6, 5.8: JB H and p per condition, Cohen's d per measure."""
     labels = CONDITION_LABELS[experiment]
     rows, records = [], []
@@ -85,7 +87,9 @@ def normality_effect(measures: pd.DataFrame, experiment: str, items: list[str], 
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
-def descriptives(measures: pd.DataFrame, experiment: str, items: list[str], alpha: float) -> BuiltTable:
+def descriptives(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
     """Tables 5.2, 5.4, 5.7, 5.9: mean (STD=sd) per measure and condition."""
     labels = CONDITION_LABELS[experiment]
     rows, records = [], []

@@ -16,8 +16,32 @@ import numpy as np
 
 from analysis.normality import jb_statistic
 
-SIZES = (4, 5, 6, 7, 8, 9, 10, 12, 15, 20, 25, 30, 35, 40, 50, 60, 80, 100, 150, 200,
-         300, 500, 1000, 2000)
+SIZES = (
+    4,
+    5,
+    6,
+    7,
+    8,
+    9,
+    10,
+    12,
+    15,
+    20,
+    25,
+    30,
+    35,
+    40,
+    50,
+    60,
+    80,
+    100,
+    150,
+    200,
+    300,
+    500,
+    1000,
+    2000,
+)
 ALPHAS = (0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5)
 OUT = Path(__file__).resolve().parents[1] / "analysis" / "data" / "jb_critical_values.csv"
 

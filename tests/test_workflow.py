@@ -14,9 +14,21 @@ from tests.conftest import ROOT
 
 def snakemake(workdir, *args):
     return subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(ROOT / "Snakefile"),
-         "--cores", "1", *args],
-        cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "--snakefile",
+            str(ROOT / "Snakefile"),
+            "--cores",
+            "1",
+            *args,
+        ],
+        cwd=workdir,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        timeout=600,
     )
 
 
@@ -41,9 +53,7 @@ def test_dry_run_lists_every_table(workdir):
 
 def test_one_table_builds_only_what_it_needs(workdir):
     dry = snakemake(workdir, "-n", "reports/tables/table_A_1.md")
-    assert job_counts(dry.stdout) == {
-        "hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3
-    }
+    assert job_counts(dry.stdout) == {"hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3}
     run = snakemake(workdir, "reports/tables/table_A_1.md")
     assert run.returncode == 0, run.stdout
     built = sorted(p.name for p in (workdir / "reports" / "tables").iterdir())

@@ -20,7 +20,11 @@ def test_shipped_configs_are_valid(root):
 @pytest.mark.parametrize(
     "path,value,fragment",
     [
-        (("synthetic", "hrc", "within_subject_correlation"), 3, "synthetic.hrc.within_subject_correlation"),
+        (
+            ("synthetic", "hrc", "within_subject_correlation"),
+            3,
+            "synthetic.hrc.within_subject_correlation",
+        ),
         (("seed",), "abc", "'seed'"),
         (("analysis", "alpha"), 0.9, "analysis.alpha"),
         (("input", "hrc"), "real", "input.hrc"),

@@ -26,7 +26,11 @@ def test_wrong_column(tmp_path, cohort):
     with pytest.raises(InputError) as err:
         read_validated(path, QUESTIONNAIRE_SCHEMA)
     message = str(err.value)
-    assert str(path) in message and "missing ['score']" in message and "unexpected ['rating']" in message
+    assert (
+        str(path) in message
+        and "missing ['score']" in message
+        and "unexpected ['rating']" in message
+    )
 
 
 def test_likert_value_out_of_scale(tmp_path, cohort):

@@ -94,7 +94,9 @@ def test_measures_reject_incomplete_design(cohort):
 
 def test_measures_definition(cohort):
     characters, questionnaire = cohort
-    one = characters[(characters.participant == "exp1_p01") & (characters.condition == "negotiation")]
+    one = characters[
+        (characters.participant == "exp1_p01") & (characters.condition == "negotiation")
+    ]
     measures = participant_measures(characters, questionnaire).set_index(
         ["participant", "condition", "measure"]
     )["value"]
@@ -104,8 +106,10 @@ def test_measures_definition(cohort):
         (one.blocks_robot / one.blocks_total).mean()
     )
     assert measures[(*key, "conflicts")] == one.conflicts.sum()
-    items = questionnaire[(questionnaire.participant == "exp1_p01")
-                          & (questionnaire.condition == "negotiation")
-                          & (questionnaire.dimension == "animacy")]
+    items = questionnaire[
+        (questionnaire.participant == "exp1_p01")
+        & (questionnaire.condition == "negotiation")
+        & (questionnaire.dimension == "animacy")
+    ]
     assert measures[(*key, "animacy")] == pytest.approx(items.score.mean())
     assert isinstance(measures, pd.Series)

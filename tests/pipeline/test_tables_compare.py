@@ -73,8 +73,14 @@ def test_verdicts():
         ]
     )
     values = pd.DataFrame(
-        [("m", "mean", 0.725), ("m", "sd", 0.7851), ("m/a", "jb_p", 0.5), ("m/b", "jb_p", 0.47),
-         ("m/a", "jb_h", 0), ("x", "F", 8.43)],
+        [
+            ("m", "mean", 0.725),
+            ("m", "sd", 0.7851),
+            ("m/a", "jb_p", 0.5),
+            ("m/b", "jb_p", 0.47),
+            ("m/a", "jb_h", 0),
+            ("x", "F", 8.43),
+        ],
         columns=["row", "column", "value"],
     )
     out = compare(reported, "T", values, by_construction_rows={"m"}).set_index(["row", "column"])
