@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml requirements.lock
 
 env: $(STAMP)  ## create or update the virtual environment
 
-reproduce: $(STAMP)  ## every table, the comparison summary, on config/config.yaml
+reproduce: $(STAMP)  ## every table, the ledger and the report, on config/config.yaml
 	$(SNAKEMAKE) --configfile config/config.yaml
 
 test: $(STAMP)  ## the test suite

@@ -29,4 +29,4 @@ rule all:
     default_target: True
     input:
         TABLE_OUTPUTS,
-        "reports/comparison/summary.md",
+        "reports/ledger.md",

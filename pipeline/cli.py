@@ -15,11 +15,11 @@ import yaml
 
 from pipeline import compare as comparison
 from pipeline import config as config_module
-from pipeline import registry
+from pipeline import ledger, registry
 from pipeline.errors import InputError
 from pipeline.hrc_measures import participant_measures
 from pipeline.hrc_schema import HRC_CHARACTERS_SCHEMA, QUESTIONNAIRE_SCHEMA, read_validated
-from pipeline.io import write_csv, write_text
+from pipeline.io import sha256, write_csv, write_text
 from pipeline.render import caption_with_source, write_all
 from pipeline.synthetic_hrc import simulate_hrc
 from pipeline.tables import build
@@ -65,33 +65,17 @@ def _table(args: argparse.Namespace) -> None:
     write_csv(args.comparison, result)
 
 
-def _summary(args: argparse.Namespace) -> None:
-    frames = [pd.read_csv(p, dtype={"table": str}) for p in args.comparisons]
-    rows = pd.concat(frames, ignore_index=True)
-    counts = comparison.summary(rows)
-    write_csv(args.csv, counts)
-    differs = rows[rows["verdict"] == "differs"]
-    lines = [
-        "# Reported vs recomputed numbers, per table",
-        "",
-        f"Data: {args.data_label}. `by-construction` numbers are calibration targets of the "
-        "synthetic cohort: their agreement is no evidence. On synthetic data, `data` numbers "
-        "that are functions of calibrated means and SDs (two-group ANOVA tables, Cohen's d) "
-        "inherit that calibration, so a difference there shows the thesis's numbers disagree "
-        "with each other, and an agreement shows nothing.",
-        "",
-        counts.to_markdown(index=False),
-        "",
-        "## Numbers that differ",
-        "",
-        differs[
-            ["table", "row", "column", "printed", "recomputed", "tolerance", "kind"]
-        ].to_markdown(index=False, floatfmt=".6g")
-        if not differs.empty
-        else "None.",
-        "",
-    ]
-    write_text(args.markdown, "\n".join(lines))
+def _ledger(args: argparse.Namespace) -> None:
+    reported = comparison.read_reported(args.reported)
+    frames = [pd.read_csv(p, dtype={"table": str, "printed": str}) for p in args.comparisons]
+    rows = ledger.build(reported, pd.concat(frames, ignore_index=True))
+    write_csv(args.csv, rows)
+    write_text(args.markdown, ledger.markdown(rows, args.data_label))
+
+
+def _fingerprint(args: argparse.Namespace) -> None:
+    lines = [f"{sha256(p)}  {Path(p).name}" for p in sorted(args.files, key=lambda p: Path(p).name)]
+    write_text(args.out, "\n".join(lines) + "\n")
 
 
 def _check_config(args: argparse.Namespace) -> None:
@@ -138,12 +122,18 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--comparison", required=True, help="output comparison CSV")
     p.set_defaults(func=_table)
 
-    p = sub.add_parser("summary", help="summarise the per-table comparisons")
-    p.add_argument("--comparisons", nargs="+", required=True)
+    p = sub.add_parser("ledger", help="the reproduction ledger: derived, data, by-construction")
+    p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
+    p.add_argument("--comparisons", nargs="+", required=True, help="per-table comparison CSVs")
     p.add_argument("--data-label", required=True)
-    p.add_argument("--csv", required=True)
-    p.add_argument("--markdown", required=True)
-    p.set_defaults(func=_summary)
+    p.add_argument("--csv", required=True, help="output reports/ledger.csv")
+    p.add_argument("--markdown", required=True, help="output reports/ledger.md")
+    p.set_defaults(func=_ledger)
+
+    p = sub.add_parser("fingerprint", help="sha256 of the package sources (reruns on change)")
+    p.add_argument("files", nargs="+")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=_fingerprint)
 
     p = sub.add_parser("check-config", help="validate a config file against the schema")
     p.add_argument("config")

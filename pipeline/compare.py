@@ -15,7 +15,6 @@ import pandas as pd
 
 from pipeline.precision import half_unit
 
-VERDICTS = ["match", "differs", "not-reported", "not-recomputed"]
 JB_CLAMPS = ("0.5", "1.0000e-03")  # MATLAB jbtest's bounds, printed when p is outside them
 COLUMNS = [
     "table",
@@ -86,14 +85,3 @@ def read_reported(path) -> pd.DataFrame:
     frame = pd.read_csv(path, dtype=str, keep_default_na=False)
     frame["value"] = pd.to_numeric(frame["value"].replace("", np.nan))
     return frame
-
-
-def summary(comparisons: pd.DataFrame) -> pd.DataFrame:
-    """Counts per table, kind and verdict, tables in the order given."""
-    return (
-        comparisons.groupby(["table", "kind", "verdict"], sort=False)
-        .size()
-        .unstack(fill_value=0)
-        .reindex(columns=VERDICTS, fill_value=0)
-        .reset_index()
-    )

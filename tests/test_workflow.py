@@ -48,12 +48,20 @@ def test_dry_run_lists_every_table(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
-    assert counts["table"] == 24 and counts["synthetic_hrc"] == 1 and counts["total"] == 28
+    assert counts["table"] == 24 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
+    assert counts["total"] == 29
 
 
 def test_one_table_builds_only_what_it_needs(workdir):
     dry = snakemake(workdir, "-n", "reports/tables/table_A_1.md")
-    assert job_counts(dry.stdout) == {"hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3}
+    expected = {
+        "code_fingerprint": 1,
+        "hrc_measures": 1,
+        "synthetic_hrc": 1,
+        "table": 1,
+        "total": 4,
+    }
+    assert job_counts(dry.stdout) == expected
     run = snakemake(workdir, "reports/tables/table_A_1.md")
     assert run.returncode == 0, run.stdout
     built = sorted(p.name for p in (workdir / "reports" / "tables").iterdir())

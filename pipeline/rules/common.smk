@@ -21,13 +21,14 @@ else:
     DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
 
 # Rules call the package through the shell, so Snakemake cannot see code changes by itself:
-# every job lists the package's sources and data as inputs and reruns when they change.
+# one job fingerprints the package's sources and data, and every job depends on it.
 PROJECT = Path(workflow.basedir)
-CODE = sorted(
+SOURCES = sorted(
     str(p)
     for pattern in ("analysis/*.py", "analysis/data/*.csv", "pipeline/*.py", "pipeline/*.yaml")
     for p in PROJECT.glob(pattern)
 )
+CODE = "results/code_fingerprint.txt"
 
 TABLES = list(registry.tables())
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]

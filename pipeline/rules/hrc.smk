@@ -1,5 +1,22 @@
 # HRC experiments of Chapter 5: the synthetic cohort (default) and per-participant measures.
 
+
+rule code_fingerprint:
+    input:
+        SOURCES,
+    output:
+        CODE,
+    params:
+        python=PYTHON,
+    conda:
+        ENV
+    log:
+        "logs/code_fingerprint.log",
+    shell:
+        "{params.python} -m pipeline fingerprint {input} --out {output} 2> {log}"
+        " || (cat {log} >&2; exit 1)"
+
+
 if SYNTHETIC_HRC:
 
     rule synthetic_hrc:

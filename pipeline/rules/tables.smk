@@ -29,20 +29,22 @@ rule table:
         " 2> {log} || (cat {log} >&2; exit 1)"
 
 
-rule comparison_summary:
+rule ledger:
     input:
+        reported=config["reported"],
         comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
         code=CODE,
     output:
-        markdown="reports/comparison/summary.md",
-        csv="reports/comparison/summary.csv",
+        csv="reports/ledger.csv",
+        markdown="reports/ledger.md",
     params:
         python=PYTHON,
         label=DATA_LABEL,
     conda:
-        ENV,
+        ENV
     log:
-        "logs/comparison_summary.log",
+        "logs/ledger.log",
     shell:
-        "{params.python} -m pipeline summary --comparisons {input.comparisons} --data-label '{params.label}'"
+        "{params.python} -m pipeline ledger --reported {input.reported}"
+        " --comparisons {input.comparisons} --data-label '{params.label}'"
         " --csv {output.csv} --markdown {output.markdown} 2> {log} || (cat {log} >&2; exit 1)"

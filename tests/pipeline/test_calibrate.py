@@ -6,7 +6,8 @@ from pipeline.precision import half_unit
 
 
 @pytest.mark.parametrize(
-    "printed,expected", [("0.03", 0.005), ("440.2", 0.05), ("9.15531e-05", 5e-11), ("79", 0.5)]
+    "printed,expected",
+    [("0.03", 0.005), ("440.2", 0.05), ("9.15531e-05", 5e-11), ("79", 0.5), ("p<0.0091", 5e-5)],
 )
 def test_half_unit_of_printed_precision(printed, expected):
     assert half_unit(printed) == pytest.approx(expected)

@@ -1,0 +1,300 @@
+"""Which reported numbers follow from which other reported numbers (the `derived` kind).
+
+Each ``Check`` recomputes one reported cell from other reported cells with a function
+of ``analysis.consistency``; the ledger evaluates it over the rounding intervals of its
+inputs. The table pairs follow the thesis: Tables 5.2 / 5.7 / 5.9 hold the means and SDs
+behind Appendix A's ANOVA tables and the d of Tables 5.1 / 5.6 / 5.8.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import stats
+
+from analysis.consistency import anova_from_summary, d_from_f, p_from_f, pooled_d
+from analysis.normality import jarque_bera
+from analysis.proportions import difference_of_proportions
+
+Key = tuple[str, str, str]  # (table, row, column) as in data/reported/chapter5.csv
+N_PER_CONDITION = 40  # Sections 5.5.1-5.5.2
+DF_COLUMNS, DF_ERROR = 1, 2 * N_PER_CONDITION - 2
+
+
+@dataclass(frozen=True)
+class Check:
+    target: Key
+    method: str
+    inputs: tuple[Key, ...]
+    func: Callable[..., float]
+    exact_inputs: bool = False  # inputs are exact (e.g. counts), not rounded
+    constants: dict = field(default_factory=dict)
+
+
+EXP1 = ("negotiation", "no_negotiation")
+EXP2 = ("negotiation", "wizard")
+OBJECTIVE_ANOVA = {
+    "A.1": ("5.2", "completion_time", EXP1),
+    "A.2": ("5.2", "robot_task_share", EXP1),
+    "A.3": ("5.2", "conflicts", EXP1),
+    "A.9": ("5.7", "completion_time", EXP2),
+    "A.10": ("5.7", "robot_task_share", EXP2),
+    "A.11": ("5.7", "conflicts", EXP2),
+    "A.12": ("5.9", "anthropomorphism", EXP2),
+    "A.13": ("5.9", "animacy", EXP2),
+    "A.14": ("5.9", "likeability", EXP2),
+    "A.15": ("5.9", "perceived_intelligence", EXP2),
+    "A.16": ("5.9", "perceived_safety", EXP2),
+}
+EXP1_SUBJECTIVE_ANOVA = {
+    "anthropomorphism": "A.4",
+    "animacy": "A.5",
+    "likeability": "A.6",
+    "perceived_intelligence": "A.7",
+    "perceived_safety": "A.8",
+}
+ANOVA_TABLES = [f"A.{i}" for i in range(1, 17)]
+CELL = {"SS": "SS_", "MS": "MS_", "df": "df_"}
+
+
+def _arithmetic(table: str) -> list[Check]:
+    """Appendix A table arithmetic: Total = Columns + Error, MS = SS/df, F = MS ratio,
+    p from F; degrees of freedom from the design (2 groups x 40)."""
+    k = lambda row, col: (table, row, col)  # noqa: E731
+    return [
+        Check(
+            k("Total", "SS"),
+            "Columns SS + Error SS",
+            (k("Columns", "SS"), k("Error", "SS")),
+            lambda a, b: a + b,
+        ),
+        Check(
+            k("Columns", "SS"),
+            "Total SS - Error SS",
+            (k("Total", "SS"), k("Error", "SS")),
+            lambda t, e: t - e,
+        ),
+        Check(
+            k("Columns", "MS"), "Columns SS / df", (k("Columns", "SS"),), lambda s: s / DF_COLUMNS
+        ),
+        Check(k("Error", "MS"), "Error SS / df", (k("Error", "SS"),), lambda s: s / DF_ERROR),
+        Check(
+            k("Columns", "F"),
+            "Columns MS / Error MS",
+            (k("Columns", "MS"), k("Error", "MS")),
+            lambda a, b: a / b,
+        ),
+        Check(
+            k("Columns", "p"),
+            "p from F(1, 78)",
+            (k("Columns", "F"),),
+            lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+        ),
+        Check(k("Columns", "df"), "design: 2 groups", (), lambda: DF_COLUMNS),
+        Check(k("Error", "df"), "design: 80 observations - 2 groups", (), lambda: DF_ERROR),
+        Check(k("Total", "df"), "design: 80 observations - 1", (), lambda: DF_COLUMNS + DF_ERROR),
+    ]
+
+
+def _from_descriptives(table: str, source: str, measure: str, conditions) -> list[Check]:
+    """Appendix A cells recomputed from the means and SDs of Tables 5.2 / 5.7 / 5.9."""
+    inputs = tuple((source, measure, f"{c}/{stat}") for stat in ("mean", "sd") for c in conditions)
+    checks = []
+    for ddof, label in ((1, "sample SD"), (0, "population SD")):
+
+        def table_of(m1, m2, s1, s2, ddof=ddof):
+            return anova_from_summary((m1, m2), (s1, s2), (N_PER_CONDITION,) * 2, sd_ddof=ddof)
+
+        for row, col, key in (
+            ("Columns", "SS", "SS_Columns"),
+            ("Error", "SS", "SS_Error"),
+            ("Total", "SS", "SS_Total"),
+            ("Columns", "MS", "MS_Columns"),
+            ("Error", "MS", "MS_Error"),
+            ("Columns", "F", "F"),
+            ("Columns", "p", "p"),
+        ):
+            checks.append(
+                Check(
+                    (table, row, col),
+                    f"from Table {source} means and {label}s",
+                    inputs,
+                    lambda *v, key=key, f=table_of: f(*v)[key],
+                )
+            )
+    return checks
+
+
+def _effect_sizes() -> list[Check]:
+    checks = []
+    for d_table, source, conditions, measures in (
+        ("5.1", "5.2", EXP1, ("robot_task_share", "completion_time", "conflicts")),
+        ("5.6", "5.7", EXP2, ("robot_task_share", "completion_time", "conflicts")),
+        ("5.8", "5.9", EXP2, tuple(EXP1_SUBJECTIVE_ANOVA)),
+    ):
+        for measure in measures:
+            inputs = tuple(
+                (source, measure, f"{c}/{stat}") for c in conditions for stat in ("mean", "sd")
+            )
+            checks.append(
+                Check(
+                    (d_table, measure, "cohen_d"),
+                    f"pooled-SD d from Table {source}",
+                    inputs,
+                    lambda m1, s1, m2, s2: pooled_d(
+                        m1, s1, N_PER_CONDITION, m2, s2, N_PER_CONDITION
+                    ),
+                )
+            )
+    for measure, anova in EXP1_SUBJECTIVE_ANOVA.items():
+        checks.append(
+            Check(
+                ("5.3", measure, "cohen_d"),
+                f"pooled-SD d from Table {anova}'s F",
+                ((anova, "Columns", "F"),),
+                lambda f: d_from_f(f, N_PER_CONDITION, N_PER_CONDITION),
+            )
+        )
+    checks.append(
+        Check(
+            ("5.3", "perceived_intelligence", "cohen_d"),
+            "pooled-SD d from the text's F",
+            (("text_5.8.1", "perceived_intelligence", "F"),),
+            lambda f: d_from_f(f, N_PER_CONDITION, N_PER_CONDITION),
+        )
+    )
+    return checks
+
+
+def _text() -> list[Check]:
+    checks = []
+    for measure, table in (
+        ("completion_time", "A.1"),
+        ("robot_task_share", "A.2"),
+        ("conflicts", "A.3"),
+    ):
+        checks.append(
+            Check(
+                ("text_5.8.1", measure, "F"),
+                f"Table {table} F",
+                ((table, "Columns", "F"),),
+                lambda f: f,
+            )
+        )
+    for measure in (
+        "completion_time",
+        "conflicts",
+        "robot_task_share",
+        "anthropomorphism",
+        "perceived_intelligence",
+    ):
+        checks.append(
+            Check(
+                ("text_5.8.1", measure, "p"),
+                "p from the text's F(1, 78)",
+                (("text_5.8.1", measure, "F"),),
+                lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+            )
+        )
+    checks.append(
+        Check(
+            ("text_5.8.1", "anthropomorphism", "F"),
+            "Table A.4 (Total SS - Error SS) / Error MS",
+            (("A.4", "Total", "SS"), ("A.4", "Error", "SS"), ("A.4", "Error", "MS")),
+            lambda t, e, ms: (t - e) / ms,
+        )
+    )
+    for cond in ("no_negotiation", "negotiation"):
+        row = f"time_per_block_{cond}"
+        inputs = tuple(
+            ("text_5.9", f"{row}/{w}", s) for s in ("mean", "sd") for w in ("first", "last")
+        )
+        checks.append(
+            Check(
+                ("text_5.9", row, "F"),
+                "from the text's means and SDs, 40 per group",
+                inputs,
+                lambda m1, m2, s1, s2: anova_from_summary((m1, m2), (s1, s2), (40, 40))["F"],
+            )
+        )
+        checks.append(
+            Check(
+                ("text_5.9", row, "p"),
+                "p from the text's F(1, 78)",
+                (("text_5.9", row, "F"),),
+                lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+            )
+        )
+    return checks
+
+
+# The counts of participants with 0, 1 and 2 conflicts in Experiment 2 are pinned down
+# jointly by Table 5.13's three z values (analysis.consistency.counts_from_z_categories).
+PINNED_CONFLICTS = {"negotiation": {0: 24, 1: 10, 2: 6}, "wizard": {0: 25, 1: 12, 2: 3}}
+
+
+def _pinned(condition: str) -> list[float]:
+    return [float(k) for k, v in PINNED_CONFLICTS[condition].items() for _ in range(v)]
+
+
+def _conflict_counts() -> list[Check]:
+    checks = []
+    for cond in EXP2:
+        values = np.array(_pinned(cond))
+        checks += [
+            Check(
+                ("5.7", "conflicts", f"{cond}/mean"),
+                "from the counts Table 5.13 pins",
+                (),
+                lambda v=values: float(v.mean()),
+            ),
+            Check(
+                ("5.7", "conflicts", f"{cond}/sd"),
+                "sample SD of the counts Table 5.13 pins",
+                (),
+                lambda v=values: float(v.std(ddof=1)),
+            ),
+            Check(
+                ("5.7", "conflicts", f"{cond}/sd"),
+                "population SD of the counts Table 5.13 pins",
+                (),
+                lambda v=values: float(v.std(ddof=0)),
+            ),
+            Check(
+                ("5.6", f"conflicts/{cond}", "jb_p"),
+                "MATLAB-style JB p of the counts Table 5.13 pins",
+                (),
+                lambda v=values: jarque_bera(v).p_matlab,
+            ),
+        ]
+    for category, k in (("no_conflicts", 0), ("one_conflict", 1), ("two_conflicts", 2)):
+        c1, c2 = PINNED_CONFLICTS["negotiation"][k], PINNED_CONFLICTS["wizard"][k]
+        checks.append(
+            Check(
+                ("5.13", category, "p"),
+                "upper-tail p of the reported z",
+                (("5.13", category, "z"),),
+                lambda z: float(stats.norm.sf(z)),
+            )
+        )
+        checks.append(
+            Check(
+                ("5.13", category, "z"),
+                "Eq 5.1 from the pinned counts",
+                (),
+                lambda c1=c1, c2=c2: difference_of_proportions(c1, 40, c2, 40).z,
+            )
+        )
+    return checks
+
+
+def checks() -> list[Check]:
+    """Every derived check of the thesis's Chapter 5 and Appendix A numbers."""
+    out = []
+    for table in ANOVA_TABLES:
+        out += _arithmetic(table)
+    for table, (source, measure, conditions) in OBJECTIVE_ANOVA.items():
+        out += _from_descriptives(table, source, measure, conditions)
+    return out + _effect_sizes() + _text() + _conflict_counts()
