@@ -35,3 +35,22 @@ exp2:
   likeability:      {source: "Table 5.9", table: "5.9", negotiation: ["3.615", "0.73"], wizard: ["3.68", "0.67"]}
   perceived_intelligence: {source: "Table 5.9", table: "5.9", negotiation: ["3.69", "0.73"], wizard: ["3.805", "0.59"]}
   perceived_safety: {source: "Table 5.9", table: "5.9", negotiation: ["3.683", "0.75"], wizard: ["3.73", "0.77"]}
+
+# Post-experiment interviews (Sections 5.8.1-5.8.2). Q2 (preference) and Q3 (more like a
+# human partner) counts are the text's. Section 5.8.1 accounts for 39 of 40 Q3 answers
+# (33 + 1 + 4 + 1); the 40th is coded "unreported", not invented. Tables 5.5 and 5.14
+# (attitudes to each condition in Q1) are not legible, so those shares are ASSUMPTIONS,
+# following the text's description (mostly negative without the negotiation layer).
+interviews:
+  exp1:
+    Q2: {source: "Section 5.8.1", table: "text_5.8.1", negotiation: 30, no_negotiation: 10}
+    Q3: {source: "Section 5.8.1", table: "text_5.8.1", negotiation: 33, no_difference: 1, no_negotiation: 5, unreported: 1}
+    Q1_assumed_attitudes:
+      negotiation: {Positive: 0.55, Mixed: 0.3, Neutral: 0.1, Negative: 0.05}
+      no_negotiation: {Positive: 0.1, Mixed: 0.25, Neutral: 0.1, Negative: 0.55}
+  exp2:
+    Q2: {source: "Section 5.8.2", table: "text_5.8.2", negotiation: 13, wizard: 20, no_preference: 7}
+    Q3: {source: "Section 5.8.2", table: "text_5.8.2", negotiation: 17, wizard: 17, no_difference: 6}
+    Q1_assumed_attitudes:
+      negotiation: {Positive: 0.4, Mixed: 0.35, Neutral: 0.15, Negative: 0.1}
+      wizard: {Positive: 0.45, Mixed: 0.3, Neutral: 0.15, Negative: 0.1}

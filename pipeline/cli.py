@@ -18,11 +18,24 @@ from pipeline import config as config_module
 from pipeline import ledger, registry
 from pipeline.errors import InputError
 from pipeline.hrc_measures import participant_measures
-from pipeline.hrc_schema import HRC_CHARACTERS_SCHEMA, QUESTIONNAIRE_SCHEMA, read_validated
+from pipeline.hrc_schema import (
+    HRC_CHARACTERS_SCHEMA,
+    INTERVIEWS_SCHEMA,
+    QUESTIONNAIRE_SCHEMA,
+    read_validated,
+)
 from pipeline.io import sha256, write_csv, write_text
 from pipeline.render import caption_with_source, write_all
 from pipeline.synthetic_hrc import simulate_hrc
+from pipeline.synthetic_interviews import simulate_interviews
 from pipeline.tables import build
+
+
+def _synthesise_interviews(args: argparse.Namespace) -> None:
+    targets = yaml.safe_load(Path(args.targets).read_text())["interviews"]
+    write_csv(
+        args.out, simulate_interviews(targets, args.n_participants, args.agreement, args.seed)
+    )
 
 
 def _synthesise_hrc(args: argparse.Namespace) -> None:
@@ -44,20 +57,33 @@ def _measures(args: argparse.Namespace) -> None:
 
 
 def _calibrated_rows(targets_path: str | None, table: str) -> set[str]:
-    """Measures whose numbers in `table` the synthetic cohort reproduces by construction."""
+    """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
+    reproduces by construction: the keys of target entries that name that table."""
     if not targets_path:
         return set()
-    targets = yaml.safe_load(Path(targets_path).read_text())
-    return {m for exp in targets.values() for m, spec in exp.items() if spec.get("table") == table}
+
+    def walk(node: dict):
+        for key, value in node.items():
+            if isinstance(value, dict):
+                if value.get("table") == table:
+                    yield key
+                yield from walk(value)
+
+    return set(walk(yaml.safe_load(Path(targets_path).read_text())))
 
 
 def _table(args: argparse.Namespace) -> None:
     entry = registry.entry(args.id)
-    measures = pd.read_csv(args.measures)
-    built = build(entry, measures, args.alpha)
-    write_all(
-        args.id, caption_with_source(entry["caption"], args.data_label), built, Path(args.prefix)
-    )
+    dataset = entry.get("dataset", "measures")
+    if getattr(args, dataset) is None:
+        raise InputError(f"table {args.id} is built from {dataset}: give --{dataset}")
+    if dataset == "interviews":
+        data = {"interviews": read_validated(Path(args.interviews), INTERVIEWS_SCHEMA)}
+    else:
+        data = {"measures": pd.read_csv(args.measures)}
+    built = build(entry, data, args.alpha)
+    caption = caption_with_source(entry["caption"], args.data_label)
+    write_all(args.id, caption, built, Path(args.prefix), entry.get("label"))
     reported = comparison.read_reported(args.reported)
     result = comparison.compare(
         reported, entry["reported"], built.values, _calibrated_rows(args.targets, entry["reported"])
@@ -105,6 +131,19 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--questionnaire", required=True, help="output questionnaire_items.csv")
     p.set_defaults(func=_synthesise_hrc)
 
+    p = sub.add_parser("synthesise-interviews", help="write the seeded synthetic interview codes")
+    p.add_argument("--targets", required=True, help="calibration targets YAML (interviews key)")
+    p.add_argument("--n-participants", type=int, default=40, help="per experiment (default 40)")
+    p.add_argument(
+        "--agreement",
+        type=float,
+        default=0.7,
+        help="chance a Q3 answer follows the Q2 answer where counts allow (0.7)",
+    )
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out", required=True, help="output interviews.csv")
+    p.set_defaults(func=_synthesise_interviews)
+
     p = sub.add_parser("measures", help="validate HRC CSVs and compute per-participant measures")
     p.add_argument("--characters", required=True, help="hrc_characters.csv")
     p.add_argument("--questionnaire", required=True, help="questionnaire_items.csv")
@@ -113,7 +152,8 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
     p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.tables())}")
-    p.add_argument("--measures", required=True, help="participant_measures.csv")
+    p.add_argument("--measures", help="participant_measures.csv (tables of measures)")
+    p.add_argument("--interviews", help="interviews.csv (tables of interview codes)")
     p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
     p.add_argument("--alpha", type=float, default=0.05, help="JB significance level")
     p.add_argument("--data-label", required=True, help="data source named in the caption")

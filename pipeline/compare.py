@@ -37,8 +37,8 @@ def compare(
     values: pd.DataFrame,
     by_construction_rows: Iterable[str] = (),
 ) -> pd.DataFrame:
-    """One row per reported cell of ``table``; verdict match / differs / not-reported /
-    not-recomputed."""
+    """One row per reported cell of ``table`` the built values cover; verdict match /
+    differs / not-reported."""
     rows = reported[reported["table"] == table]
     merged = rows.merge(values, on=["row", "column"], how="left")
     constructed = set(by_construction_rows)
@@ -77,7 +77,10 @@ def compare(
                 "kind": "by-construction" if r.row.split("/")[0] in constructed else "data",
             }
         )
-    return pd.DataFrame(out, columns=COLUMNS)
+    frame = pd.DataFrame(out, columns=COLUMNS)
+    # numbers of this table that its values do not cover (e.g. running-text F values beside
+    # interview counts) are left to the ledger, which lists them once
+    return frame[frame["verdict"] != "not-recomputed"].reset_index(drop=True)
 
 
 def read_reported(path) -> pd.DataFrame:

@@ -290,6 +290,36 @@ def _conflict_counts() -> list[Check]:
     return checks
 
 
+INTERVIEW_COUNTS = {
+    ("text_5.8.1", "Q2"): ("negotiation", "no_negotiation"),
+    ("text_5.8.1", "Q3"): (
+        "negotiation",
+        "no_difference",
+        "no_negotiation_faster",
+        "no_negotiation_unpredictable",
+    ),
+    ("text_5.8.2", "Q2"): ("wizard", "negotiation", "no_preference"),
+    ("text_5.8.2", "Q3"): ("negotiation", "wizard", "no_difference"),
+}
+
+
+def _interview_counts() -> list[Check]:
+    """Every participant answered each question once: a count is 40 minus the others."""
+    checks = []
+    for (table, question), codes in INTERVIEW_COUNTS.items():
+        for code in codes:
+            others = tuple((table, question, f"{c}/count") for c in codes if c != code)
+            checks.append(
+                Check(
+                    (table, question, f"{code}/count"),
+                    "40 participants minus the other answers",
+                    others,
+                    lambda *v: N_PER_CONDITION - sum(v),
+                )
+            )
+    return checks
+
+
 def checks() -> list[Check]:
     """Every derived check of the thesis's Chapter 5 and Appendix A numbers."""
     out = []
@@ -297,4 +327,4 @@ def checks() -> list[Check]:
         out += _arithmetic(table)
     for table, (source, measure, conditions) in OBJECTIVE_ANOVA.items():
         out += _from_descriptives(table, source, measure, conditions)
-    return out + _effect_sizes() + _text() + _conflict_counts()
+    return out + _effect_sizes() + _text() + _conflict_counts() + _interview_counts()

@@ -98,6 +98,37 @@ QUESTIONNAIRE_SCHEMA = pa.DataFrameSchema(
     ordered=False,
 )
 
+INTERVIEW_CODES = {
+    "Q1": ["Positive", "Mixed", "Neutral", "Negative"],
+    "Q2": [*CONDITIONS, "no_preference"],
+    "Q3": [*CONDITIONS, "no_difference", "unreported"],
+}
+INTERVIEWS_SCHEMA = pa.DataFrameSchema(
+    {
+        "experiment": _column(str, _isin(EXPERIMENTS)),
+        "participant": _column(str, pa.Check.str_length(min_value=1, error="a non-empty id")),
+        "question": _column(str, _isin(list(INTERVIEW_CODES))),
+        "condition": pa.Column(str, nullable=True, coerce=True),
+        "code": _column(str),
+    },
+    checks=[
+        pa.Check(
+            lambda df: pd.Series(
+                [
+                    c in INTERVIEW_CODES.get(q, [])
+                    for q, c in zip(df["question"], df["code"], strict=True)
+                ],
+                index=df.index,
+            ),
+            error="a code of its question: "
+            + "; ".join(f"{q}: {', '.join(v)}" for q, v in INTERVIEW_CODES.items()),
+        ),
+    ],
+    unique=["experiment", "participant", "question", "condition"],
+    strict=True,
+    ordered=False,
+)
+
 # Which column a frame-wide check is about, for the message.
 _WIDE_CHECK_COLUMN = {
     "blocks_robot <= blocks_total": "blocks_robot",
@@ -105,6 +136,7 @@ _WIDE_CHECK_COLUMN = {
     "a whole Godspeed score": "score",
     "a Godspeed dimension": "dimension",
     "a Godspeed item number": "item",
+    "a code of its question": "code",
 }
 
 
@@ -147,6 +179,8 @@ def _wide_column(check: str) -> str | None:
 
 
 def _schema_for(frame: pd.DataFrame) -> pa.DataFrameSchema:
+    if "question" in frame.columns:
+        return INTERVIEWS_SCHEMA
     return QUESTIONNAIRE_SCHEMA if "instrument" in frame.columns else HRC_CHARACTERS_SCHEMA
 
 

@@ -1,6 +1,8 @@
 # Registry of the thesis's tables: one entry a table, rules and targets are generated from it.
 # id: output stem under reports/tables/; builder: a function in pipeline/tables.py;
-# reported: the table key in data/reported/chapter5.csv; caption: the thesis's caption.
+# reported: the table key in data/reported/chapter5.csv; caption: the thesis's caption;
+# dataset: measures (per-participant measures, the default) or interviews; label: how
+# tables the thesis does not number are titled.
 tables:
   - id: table_5_1
     chapter: "5"
@@ -30,6 +32,13 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.4"
     caption: "Mean value and standard deviation of the subjective measures of the Godspeed questionnaire (Experiment 1)."
+  - id: table_5_5
+    chapter: "5"
+    builder: attitudes
+    dataset: interviews
+    experiment: exp1
+    reported: "5.5"
+    caption: "Matrix coding of conditions vs attitudes (Experiment 1): how often participants described each condition with each attitude."
   - id: table_5_6
     chapter: "5"
     builder: normality_effect
@@ -58,6 +67,29 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.9"
     caption: "Mean value and standard deviation of the subjective measures derived from the Godspeed questionnaire (Experiment 2)."
+  - id: table_5_14
+    chapter: "5"
+    builder: attitudes
+    dataset: interviews
+    experiment: exp2
+    reported: "5.14"
+    caption: "NVivo Matrix Coding Query for Conditions vs Attitudes (Experiment 2). Numbers show the number of times participants have described a condition with each attitude."
+  - id: table_interviews_exp1
+    chapter: "5"
+    label: "Interview answers, Experiment 1"
+    builder: interview_crosstab
+    dataset: interviews
+    experiment: exp1
+    reported: "text_5.8.1"
+    caption: "Preferred condition by the condition found more like a human partner (Section 5.8.1)."
+  - id: table_interviews_exp2
+    chapter: "5"
+    label: "Interview answers, Experiment 2"
+    builder: interview_crosstab
+    dataset: interviews
+    experiment: exp2
+    reported: "text_5.8.2"
+    caption: "Preferred condition by the condition found more like a human partner (Section 5.8.2)."
   - id: table_A_1
     chapter: "A"
     builder: anova

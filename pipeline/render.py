@@ -8,13 +8,14 @@ from pipeline.io import write_csv, write_text
 from pipeline.tables import BuiltTable
 
 
-def _thesis_number(table_id: str) -> str:
-    return table_id.removeprefix("table_").replace("_", ".")
+def title(table_id: str, label: str | None = None) -> str:
+    """'Table 5.1' for a thesis table, or the registry's label for one the thesis lacks."""
+    return label or "Table " + table_id.removeprefix("table_").replace("_", ".")
 
 
-def markdown(table_id: str, caption: str, built: BuiltTable) -> str:
+def markdown(table_id: str, caption: str, built: BuiltTable, label: str | None = None) -> str:
     lines = [
-        f"**Table {_thesis_number(table_id)}:** {caption}",
+        f"**{title(table_id, label)}:** {caption}",
         "",
         built.display.to_markdown(index=False, disable_numparse=True),
         "",
@@ -44,9 +45,11 @@ def latex(table_id: str, caption: str, built: BuiltTable) -> str:
     return notes + body
 
 
-def write_all(table_id: str, caption: str, built: BuiltTable, prefix: Path) -> None:
+def write_all(
+    table_id: str, caption: str, built: BuiltTable, prefix: Path, label: str | None = None
+) -> None:
     """reports/tables/<id>.md, .tex and .csv (CSV: the thesis layout, one header row)."""
-    write_text(prefix.with_suffix(".md"), markdown(table_id, caption, built))
+    write_text(prefix.with_suffix(".md"), markdown(table_id, caption, built, label))
     write_text(prefix.with_suffix(".tex"), latex(table_id, caption, built))
     write_csv(prefix.with_suffix(".csv"), built.display)
 

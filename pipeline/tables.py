@@ -135,16 +135,79 @@ def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: floa
     return BuiltTable(display, _long(records), notes)
 
 
+def _codes_label(experiment: str, code: str) -> str:
+    labels = {
+        **CONDITION_LABELS[experiment],
+        "no_preference": "No preference",
+        "no_difference": "No difference",
+        "unreported": "Not reported",
+    }
+    return labels.get(code, code)
+
+
+def interview_crosstab(
+    interviews: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Preference (Q2) by more-like-a-human-partner (Q3) answers, with margins (Section 5.8)."""
+    rows = interviews[interviews["experiment"] == experiment]
+    q2 = rows[rows["question"] == "Q2"].set_index("participant")["code"]
+    q3 = rows[rows["question"] == "Q3"].set_index("participant")["code"]
+    table = pd.crosstab(q2, q3.reindex(q2.index), margins=True, margins_name="Total")
+    records = [("Q2", f"{code}/count", float(n)) for code, n in q2.value_counts().items()]
+    records += [("Q3", f"{code}/count", float(n)) for code, n in q3.value_counts().items()]
+    display = table.rename(
+        index=lambda c: _codes_label(experiment, c), columns=lambda c: _codes_label(experiment, c)
+    )
+    display = (
+        display.astype(str)
+        .reset_index()
+        .rename(columns={"code": "Preferred (Q2) \\ More human-like (Q3)"})
+    )
+    display.columns.name = None
+    notes = (
+        f"Counts of participants, n = {len(q2)}. Rows: Q2 'Which condition did you prefer?'; "
+        "columns: Q3 'Which condition was more like working with a human partner?'.",
+    )
+    return BuiltTable(display, _long(records), notes)
+
+
+ATTITUDE_COLUMNS = ("Mixed", "Negative", "Neutral", "Positive")  # Table 5.14's A-D
+
+
+def attitudes(
+    interviews: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Tables 5.5 and 5.14: how often each condition was described with each attitude (Q1)."""
+    rows = interviews[(interviews["experiment"] == experiment) & (interviews["question"] == "Q1")]
+    table = pd.crosstab(rows["condition"], rows["code"]).reindex(
+        index=list(HRC_CONDITIONS[experiment]), columns=list(ATTITUDE_COLUMNS), fill_value=0
+    )
+    records = [(c, a, float(table.loc[c, a])) for c in table.index for a in table.columns]
+    display = table.rename(index=CONDITION_LABELS[experiment]).astype(str).reset_index()
+    display.columns = [
+        "Condition",
+        *[f"{chr(65 + i)}: {a}" for i, a in enumerate(ATTITUDE_COLUMNS)],
+    ]
+    notes = (
+        "Q1 answers coded Positive, Negative, Mixed or Neutral, one code per participant "
+        "and condition (Section 5.8).",
+    )
+    return BuiltTable(display, _long(records), notes)
+
+
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
     "normality_effect": normality_effect,
     "descriptives": descriptives,
     "anova": anova,
+    "interview_crosstab": interview_crosstab,
+    "attitudes": attitudes,
 }
 
 
-def build(entry: Mapping, measures: pd.DataFrame, alpha: float) -> BuiltTable:
-    """Build one registry entry."""
+def build(entry: Mapping, data: Mapping[str, pd.DataFrame], alpha: float) -> BuiltTable:
+    """Build one registry entry from its dataset ("measures" unless the entry names another)."""
     experiment = entry["experiment"]
     if experiment not in HRC_CONDITIONS:
         raise ValueError(f"unknown experiment {experiment!r} in registry entry {entry['id']}")
-    return BUILDERS[entry["builder"]](measures, experiment, list(entry["measures"]), alpha)
+    frame = data[entry.get("dataset", "measures")]
+    return BUILDERS[entry["builder"]](frame, experiment, list(entry.get("measures", [])), alpha)

@@ -48,8 +48,8 @@ def test_dry_run_lists_every_table(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
-    assert counts["table"] == 24 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
-    assert counts["total"] == 29
+    assert counts["table"] == 28 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
+    assert counts["synthetic_interviews"] == 1 and counts["total"] == 34
 
 
 def test_one_table_builds_only_what_it_needs(workdir):

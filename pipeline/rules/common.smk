@@ -30,6 +30,11 @@ SOURCES = sorted(
 )
 CODE = "results/code_fingerprint.txt"
 
+if config["input"]["interviews"] == "synthetic":
+    INTERVIEWS = "data/raw/synthetic/interviews.csv"
+else:
+    INTERVIEWS = config["input"]["interviews"]
+
 TABLES = list(registry.tables())
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
 

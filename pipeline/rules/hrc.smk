@@ -42,6 +42,29 @@ if SYNTHETIC_HRC:
             " 2> {log} || (cat {log} >&2; exit 1)"
 
 
+if config["input"]["interviews"] == "synthetic":
+
+    rule synthetic_interviews:
+        input:
+            targets=config["synthetic"]["hrc"]["targets"],
+            code=CODE,
+        output:
+            INTERVIEWS,
+        params:
+            python=PYTHON,
+            seed=SEED,
+            n=config["synthetic"]["hrc"]["n_participants"],
+            agreement=config["synthetic"]["interviews"]["agreement"],
+        conda:
+            ENV
+        log:
+            "logs/synthetic_interviews.log",
+        shell:
+            "{params.python} -m pipeline synthesise-interviews --targets {input.targets}"
+            " --seed {params.seed} --n-participants {params.n} --agreement {params.agreement}"
+            " --out {output} 2> {log} || (cat {log} >&2; exit 1)"
+
+
 rule hrc_measures:
     input:
         characters=HRC_CHARACTERS,

@@ -1,9 +1,20 @@
 # One target per registry table (pipeline/registry.yaml): .md, .tex, .csv and its comparison.
 
 
+def table_data(wildcards):
+    """The dataset a registry table is built from."""
+    if registry.entry(wildcards.table).get("dataset") == "interviews":
+        return INTERVIEWS
+    return "results/hrc/participant_measures.csv"
+
+
+def table_dataset(wildcards):
+    return registry.entry(wildcards.table).get("dataset", "measures")
+
+
 rule table:
     input:
-        measures="results/hrc/participant_measures.csv",
+        data=table_data,
         reported=config["reported"],
         targets=[TARGETS] if TARGETS else [],
         code=CODE,
@@ -18,12 +29,13 @@ rule table:
         label=DATA_LABEL,
         targets=f"--targets {TARGETS}" if TARGETS else "",
         prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
+        dataset=table_dataset,
     conda:
         ENV,
     log:
         "logs/tables/{table}.log",
     shell:
-        "{params.python} -m pipeline table --id {wildcards.table} --measures {input.measures}"
+        "{params.python} -m pipeline table --id {wildcards.table} --{params.dataset} {input.data}"
         " --reported {input.reported} --alpha {params.alpha} --data-label '{params.label}'"
         " {params.targets} --prefix {params.prefix} --comparison {output.comparison}"
         " 2> {log} || (cat {log} >&2; exit 1)"

@@ -81,3 +81,16 @@ def test_empty_file(tmp_path):
     path.write_text("")
     with pytest.raises(InputError, match="file is empty"):
         read_validated(path, HRC_CHARACTERS_SCHEMA)
+
+
+def test_interview_code_outside_its_question(tmp_path, targets):
+    from pipeline.hrc_schema import INTERVIEWS_SCHEMA
+    from pipeline.synthetic_interviews import simulate_interviews
+
+    frame = simulate_interviews(targets["interviews"], 40, 0.7, seed=1)
+    frame.loc[2, "code"] = "Delighted"
+    path = _write(tmp_path, frame, "interviews.csv")
+    with pytest.raises(InputError) as err:
+        read_validated(path, INTERVIEWS_SCHEMA)
+    assert "column 'code': rows 3 (file lines 4)" in str(err.value)
+    assert "Delighted" in str(err.value)

@@ -23,11 +23,16 @@ def anova_rows(table, a, b, f_override=None):
     g = lambda v: f"{v:.6g}"  # noqa: E731 - MATLAB-like printing
     f = f_override if f_override is not None else g(t.f)
     return [
-        (table, "Columns", "SS", g(t.ss_columns)), (table, "Columns", "df", "1"),
-        (table, "Columns", "MS", g(t.ms_columns)), (table, "Columns", "F", f),
-        (table, "Columns", "p", g(t.p)), (table, "Error", "SS", g(t.ss_error)),
-        (table, "Error", "df", "78"), (table, "Error", "MS", g(t.ms_error)),
-        (table, "Total", "SS", g(t.ss_total)), (table, "Total", "df", "79"),
+        (table, "Columns", "SS", g(t.ss_columns)),
+        (table, "Columns", "df", "1"),
+        (table, "Columns", "MS", g(t.ms_columns)),
+        (table, "Columns", "F", f),
+        (table, "Columns", "p", g(t.p)),
+        (table, "Error", "SS", g(t.ss_error)),
+        (table, "Error", "df", "78"),
+        (table, "Error", "MS", g(t.ms_error)),
+        (table, "Total", "SS", g(t.ss_total)),
+        (table, "Total", "df", "79"),
     ]
 
 

@@ -8,6 +8,7 @@ from pipeline.constants import GODSPEED_ITEMS, HRC_CHARACTERS, blocks_of
 from pipeline.hrc_measures import paired_values, participant_measures
 from pipeline.precision import half_unit
 from pipeline.synthetic_hrc import balanced_shares, robot_blocks_for_share, simulate_hrc
+from pipeline.synthetic_interviews import simulate_interviews
 
 
 @pytest.fixture(scope="module")
@@ -17,6 +18,8 @@ def measures(cohort):
 
 def test_summaries_round_to_every_target(measures, targets):
     for experiment, spec in targets.items():
+        if experiment == "interviews":
+            continue
         for measure, by_condition in spec.items():
             wide = paired_values(measures, experiment, measure)
             for condition in wide.columns:
@@ -113,3 +116,18 @@ def test_measures_definition(cohort):
     ]
     assert measures[(*key, "animacy")] == pytest.approx(items.score.mean())
     assert isinstance(measures, pd.Series)
+
+
+def test_interview_codes_take_the_reported_counts(targets):
+    interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=8)
+    q3 = interviews[(interviews.experiment == "exp1") & (interviews.question == "Q3")]
+    assert q3.code.value_counts().to_dict() == {
+        "negotiation": 33,
+        "no_negotiation": 5,
+        "no_difference": 1,
+        "unreported": 1,
+    }
+    q2 = interviews[(interviews.experiment == "exp2") & (interviews.question == "Q2")]
+    assert q2.code.value_counts().to_dict() == {"wizard": 20, "negotiation": 13, "no_preference": 7}
+    q1 = interviews[interviews.question == "Q1"]
+    assert len(q1) == 2 * 2 * 40 and set(q1.code) <= {"Positive", "Mixed", "Neutral", "Negative"}

@@ -9,12 +9,19 @@ from pipeline import registry
 from pipeline.compare import compare
 from pipeline.hrc_measures import paired_values, participant_measures
 from pipeline.render import latex, markdown
+from pipeline.synthetic_interviews import simulate_interviews
 from pipeline.tables import build, format_fixed, format_p
 
 
 @pytest.fixture(scope="module")
 def measures(cohort):
     return participant_measures(*cohort)
+
+
+@pytest.fixture(scope="module")
+def data(measures, targets):
+    interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=3)
+    return {"measures": measures, "interviews": interviews}
 
 
 def test_format_fixed_rounds_half_up_from_shortest_repr():
@@ -29,17 +36,17 @@ def test_format_p_prints_matlab_clamps():
     assert format_p(0.02678) == "0.0268"
 
 
-def test_every_registry_entry_builds_and_renders(measures):
+def test_every_registry_entry_builds_and_renders(data):
     for table_id, entry in registry.tables().items():
-        built = build(entry, measures, alpha=0.05)
+        built = build(entry, data, alpha=0.05)
         assert not built.display.empty and not built.values.empty
         assert built.values["value"].notna().all()
         assert markdown(table_id, "caption", built).startswith("**Table ")
         assert "\\bottomrule" in latex(table_id, "caption", built)
 
 
-def test_anova_builder_equals_scipy(measures):
-    built = build(registry.entry("table_A_9"), measures, alpha=0.05)
+def test_anova_builder_equals_scipy(measures, data):
+    built = build(registry.entry("table_A_9"), data, alpha=0.05)
     wide = paired_values(measures, "exp2", "completion_time")
     ref = stats.f_oneway(wide["negotiation"], wide["wizard"])
     values = built.values.set_index(["row", "column"])["value"]
@@ -47,8 +54,8 @@ def test_anova_builder_equals_scipy(measures):
     assert values[("Columns", "p")] == pytest.approx(ref.pvalue, rel=1e-8)
 
 
-def test_descriptives_are_sample_mean_and_sd(measures):
-    built = build(registry.entry("table_5_9"), measures, alpha=0.05)
+def test_descriptives_are_sample_mean_and_sd(measures, data):
+    built = build(registry.entry("table_5_9"), data, alpha=0.05)
     wide = paired_values(measures, "exp2", "likeability")
     values = built.values.set_index(["row", "column"])["value"]
     assert values[("likeability", "wizard/mean")] == pytest.approx(wide["wizard"].mean())
@@ -92,3 +99,12 @@ def test_verdicts():
     assert out.loc[("x", "F"), "verdict"] == "match"  # garbled "84" read as 8.4, tol 0.05
     assert out.loc[("m", "mean"), "kind"] == "by-construction"
     assert out.loc[("x", "F"), "kind"] == "data"
+
+
+def test_interview_tables_count_the_codes(data):
+    crosstab = build(registry.entry("table_interviews_exp2"), data, alpha=0.05)
+    values = crosstab.values.set_index(["row", "column"])["value"]
+    assert values[("Q2", "wizard/count")] == 20 and values[("Q3", "no_difference/count")] == 6
+    assert crosstab.display.iloc[-1, -1] == "40"  # grand total
+    attitudes = build(registry.entry("table_5_5"), data, alpha=0.05)
+    assert attitudes.values["value"].sum() == 80  # 40 participants x 2 conditions

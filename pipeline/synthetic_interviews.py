@@ -1,0 +1,63 @@
+"""Seeded synthetic coding of the post-experiment interviews (Sections 5.6, 5.8).
+
+Q2 (which condition was preferred) and Q3 (which was more like a human partner) take
+exactly the counts the text reports; Q1 codes each participant's description of each
+condition with an attitude (Positive, Mixed, Neutral, Negative) drawn from assumed shares,
+because Tables 5.5 and 5.14 are not legible. A participant's Q3 answer follows their Q2
+answer with probability ``agreement`` where the counts leave room (an assumption too).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from pipeline.constants import HRC_CONDITIONS
+
+ATTITUDES = ("Positive", "Mixed", "Neutral", "Negative")
+
+
+def _answers(counts: Mapping[str, int], n: int) -> list[str]:
+    codes = [
+        code for code, k in counts.items() if code not in ("source", "table") for _ in range(k)
+    ]
+    if len(codes) != n:
+        raise ValueError(f"interview counts {dict(counts)} add up to {len(codes)}, not {n}")
+    return codes
+
+
+def _follow(preferences: list[str], likeness: list[str], agreement: float, rng) -> list[str]:
+    """Q3 answers (a permutation of likeness) matched to Q2 answers where possible."""
+    pool = list(rng.permutation(likeness))
+    out = [None] * len(preferences)
+    for i in rng.permutation(len(preferences)):
+        if rng.random() < agreement and preferences[i] in pool:
+            out[i] = pool.pop(pool.index(preferences[i]))
+    rest = iter(rng.permutation(pool))
+    return [code if code is not None else next(rest) for code in out]
+
+
+def simulate_interviews(
+    targets: Mapping[str, Mapping], n_participants: int, agreement: float, seed: int
+) -> pd.DataFrame:
+    """The ``interviews`` table: experiment, participant, question, condition, code."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for experiment, conditions in HRC_CONDITIONS.items():
+        spec = targets[experiment]
+        preferences = list(rng.permutation(_answers(spec["Q2"], n_participants)))
+        likeness = _follow(preferences, _answers(spec["Q3"], n_participants), agreement, rng)
+        shares = spec["Q1_assumed_attitudes"]
+        for p in range(n_participants):
+            participant = f"{experiment}_p{p + 1:02d}"
+            for condition in conditions:
+                weights = np.array([shares[condition][a] for a in ATTITUDES], dtype=float)
+                attitude = ATTITUDES[rng.choice(len(ATTITUDES), p=weights / weights.sum())]
+                rows.append((experiment, participant, "Q1", condition, attitude))
+            rows.append((experiment, participant, "Q2", "", str(preferences[p])))
+            rows.append((experiment, participant, "Q3", "", str(likeness[p])))
+    return pd.DataFrame(
+        rows, columns=["experiment", "participant", "question", "condition", "code"]
+    )
