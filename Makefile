@@ -38,4 +38,5 @@ bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA por
 	$(BIN)/python -m benchmarks.bench_field_steps
 
 clean:  ## remove generated outputs (not the environment)
-	rm -rf reports/tables reports/comparison results logs data/raw/synthetic
+	rm -rf reports/tables reports/comparison reports/ledger.csv reports/ledger.md \
+	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic

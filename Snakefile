@@ -30,3 +30,5 @@ rule all:
     input:
         TABLE_OUTPUTS,
         "reports/ledger.md",
+        "reports/report.html",
+        "reports/manifest.sha256",

@@ -15,7 +15,7 @@ import yaml
 
 from pipeline import compare as comparison
 from pipeline import config as config_module
-from pipeline import ledger, registry
+from pipeline import ledger, registry, report
 from pipeline.errors import InputError
 from pipeline.hrc_measures import participant_measures
 from pipeline.hrc_schema import (
@@ -100,8 +100,24 @@ def _ledger(args: argparse.Namespace) -> None:
 
 
 def _fingerprint(args: argparse.Namespace) -> None:
-    lines = [f"{sha256(p)}  {Path(p).name}" for p in sorted(args.files, key=lambda p: Path(p).name)]
+    """sha256sum-style lines; by file name only, so the project's location does not matter."""
+    names = {Path(p).name if args.names_only else str(p): p for p in args.files}
+    lines = [f"{sha256(names[n])}  {n}" for n in sorted(names)]
     write_text(args.out, "\n".join(lines) + "\n")
+
+
+def _report(args: argparse.Namespace) -> None:
+    page = report.build(
+        tables_dir=Path(args.tables_dir),
+        comparisons_dir=Path(args.comparisons_dir),
+        ledger_csv=Path(args.ledger),
+        config=yaml.safe_load(Path(args.config).read_text()),
+        inputs=[Path(p) for p in args.inputs],
+        data_label=args.data_label,
+        synthetic=args.synthetic,
+        project=Path(args.project),
+    )
+    write_text(args.out, page)
 
 
 def _check_config(args: argparse.Namespace) -> None:
@@ -170,10 +186,23 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--markdown", required=True, help="output reports/ledger.md")
     p.set_defaults(func=_ledger)
 
-    p = sub.add_parser("fingerprint", help="sha256 of the package sources (reruns on change)")
+    p = sub.add_parser("fingerprint", help="sha256 of files: code fingerprint, output manifest")
     p.add_argument("files", nargs="+")
     p.add_argument("--out", required=True)
+    p.add_argument("--names-only", action="store_true", help="list files by name, not path")
     p.set_defaults(func=_fingerprint)
+
+    p = sub.add_parser("report", help="the HTML report: tables by chapter, ledger, provenance")
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--comparisons-dir", required=True)
+    p.add_argument("--ledger", required=True, help="reports/ledger.csv")
+    p.add_argument("--config", required=True, help="the run's resolved config YAML")
+    p.add_argument("--inputs", nargs="+", required=True, help="input files to hash")
+    p.add_argument("--data-label", required=True)
+    p.add_argument("--synthetic", action="store_true", help="data is the synthetic cohort")
+    p.add_argument("--project", default=".", help="project directory (for the git commit)")
+    p.add_argument("--out", required=True, help="output reports/report.html")
+    p.set_defaults(func=_report)
 
     p = sub.add_parser("check-config", help="validate a config file against the schema")
     p.add_argument("config")

@@ -46,7 +46,8 @@ def _readable(reported: pd.DataFrame) -> dict[tuple, tuple[float, float]]:
     for r in reported.itertuples(index=False):
         if not pd.isna(r.value):
             basis = r.printed if r.status == "ok" else str(r.value)
-            out[(r.table, r.row, r.column)] = (float(r.value), half_unit(basis))
+            exact = r.column == "df" or r.column.endswith("/count")  # whole numbers, not rounded
+            out[(r.table, r.row, r.column)] = (float(r.value), 0.0 if exact else half_unit(basis))
     return out
 
 

@@ -21,7 +21,7 @@ def snakemake(workdir, *args):
             "--snakefile",
             str(ROOT / "Snakefile"),
             "--cores",
-            "1",
+            "2",
             *args,
         ],
         cwd=workdir,
@@ -49,7 +49,8 @@ def test_dry_run_lists_every_table(workdir):
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
     assert counts["table"] == 28 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
-    assert counts["synthetic_interviews"] == 1 and counts["total"] == 34
+    assert counts["synthetic_interviews"] == 1 and counts["report"] == 1
+    assert counts["manifest"] == 1 and counts["total"] == 37
 
 
 def test_one_table_builds_only_what_it_needs(workdir):
@@ -103,3 +104,18 @@ def test_bad_config_stops_naming_the_key(workdir):
     assert result.returncode != 0
     assert "key 'synthetic.hrc.within_subject_correlation'" in result.stdout
     assert "less than 1" in result.stdout or "exclusiveMaximum" in result.stdout
+
+
+def test_two_runs_give_identical_manifests(tmp_path):
+    manifests = []
+    for name in ("first", "second"):
+        workdir = tmp_path / name
+        shutil.copytree(ROOT / "config", workdir / "config")
+        shutil.copytree(ROOT / "data" / "reported", workdir / "data" / "reported")
+        result = snakemake(workdir, "--configfile", "config/test.yaml")
+        assert result.returncode == 0, result.stdout[-3000:]
+        manifests.append((workdir / "reports" / "manifest.sha256").read_text())
+    assert manifests[0] == manifests[1]
+    listed = [line.split("  ", 1)[1] for line in manifests[0].splitlines()]
+    assert "reports/report.html" in listed and "reports/ledger.csv" in listed
+    assert len(listed) == 28 * 4 + 3  # .md .tex .csv + comparison per table, ledger x2, report

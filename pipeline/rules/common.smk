@@ -39,5 +39,17 @@ TABLES = list(registry.tables())
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
 
 
+
+def table_data(wildcards):
+    """The dataset a registry table is built from."""
+    if registry.entry(wildcards.table).get("dataset") == "interviews":
+        return INTERVIEWS
+    return "results/hrc/participant_measures.csv"
+
+
+def table_dataset(wildcards):
+    return registry.entry(wildcards.table).get("dataset", "measures")
+
+
 wildcard_constraints:
     table="|".join(TABLES),

@@ -13,8 +13,25 @@ rule code_fingerprint:
     log:
         "logs/code_fingerprint.log",
     shell:
-        "{params.python} -m pipeline fingerprint {input} --out {output} 2> {log}"
+        "{params.python} -m pipeline fingerprint {input} --names-only --out {output} 2> {log}"
         " || (cat {log} >&2; exit 1)"
+
+
+rule resolved_config:
+    output:
+        "results/config.resolved.yaml",
+    params:
+        config=config,
+    log:
+        "logs/resolved_config.log",
+    conda:
+        ENV
+    run:
+        import yaml
+
+        from pipeline.io import write_text
+
+        write_text(output[0], yaml.safe_dump(params.config, sort_keys=False))
 
 
 if SYNTHETIC_HRC:

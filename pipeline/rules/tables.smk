@@ -1,17 +1,6 @@
 # One target per registry table (pipeline/registry.yaml): .md, .tex, .csv and its comparison.
 
 
-def table_data(wildcards):
-    """The dataset a registry table is built from."""
-    if registry.entry(wildcards.table).get("dataset") == "interviews":
-        return INTERVIEWS
-    return "results/hrc/participant_measures.csv"
-
-
-def table_dataset(wildcards):
-    return registry.entry(wildcards.table).get("dataset", "measures")
-
-
 rule table:
     input:
         data=table_data,
@@ -60,3 +49,50 @@ rule ledger:
         "{params.python} -m pipeline ledger --reported {input.reported}"
         " --comparisons {input.comparisons} --data-label '{params.label}'"
         " --csv {output.csv} --markdown {output.markdown} 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule report:
+    input:
+        tables=TABLE_OUTPUTS,
+        comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
+        ledger="reports/ledger.csv",
+        config="results/config.resolved.yaml",
+        data=[HRC_CHARACTERS, HRC_QUESTIONNAIRE, INTERVIEWS, config["reported"]]
+        + ([TARGETS] if TARGETS else []),
+        code=CODE,
+    output:
+        "reports/report.html",
+    params:
+        python=PYTHON,
+        label=DATA_LABEL,
+        synthetic="--synthetic" if SYNTHETIC_HRC else "",
+        project=PROJECT,
+    conda:
+        ENV
+    log:
+        "logs/report.log",
+    shell:
+        "{params.python} -m pipeline report --tables-dir reports/tables"
+        " --comparisons-dir reports/comparison --ledger {input.ledger} --config {input.config}"
+        " --inputs {input.data} --data-label '{params.label}' {params.synthetic}"
+        " --project {params.project} --out {output} 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule manifest:
+    input:
+        TABLE_OUTPUTS,
+        expand("reports/comparison/{table}.csv", table=TABLES),
+        "reports/ledger.csv",
+        "reports/ledger.md",
+        "reports/report.html",
+    output:
+        "reports/manifest.sha256",
+    params:
+        python=PYTHON,
+    conda:
+        ENV
+    log:
+        "logs/manifest.log",
+    shell:
+        "{params.python} -m pipeline fingerprint {input} --out {output} 2> {log}"
+        " || (cat {log} >&2; exit 1)"

@@ -1,0 +1,152 @@
+"""The HTML report: every table by chapter with its caption, the ledger, provenance.
+
+A self-contained page (no scripts, CSS inline) rather than Snakemake's ``--report``:
+Snakemake's report records run times and dates, so two runs would never be byte-identical,
+and a page laid out like the thesis reads better for a reviewer.
+"""
+
+from __future__ import annotations
+
+import html
+import subprocess
+from importlib import metadata, resources
+from pathlib import Path
+
+import jinja2
+import pandas as pd
+import yaml
+
+from pipeline import ledger as ledger_module
+from pipeline import registry
+from pipeline.io import sha256
+from pipeline.render import title
+
+PACKAGES = (
+    "numpy",
+    "scipy",
+    "pandas",
+    "statsmodels",
+    "pandera",
+    "pyarrow",
+    "matplotlib",
+    "snakemake",
+    "pymc",
+    "arviz",
+    "baycomp",
+    "pingouin",
+)
+CHAPTERS = {
+    "4": "Chapter 4: policy models",
+    "5": "Chapter 5: HRC experiments",
+    "6": "Chapter 6: car assembly",
+    "A": "Appendix A: ANOVA tables",
+}
+
+
+def _html_table(frame: pd.DataFrame, caption: str | None = None) -> str:
+    """A booktabs-looking HTML table; numbers right-aligned."""
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in frame.columns)
+    body = []
+    for row in frame.itertuples(index=False):
+        cells = []
+        for column, value in zip(frame.columns, row, strict=True):
+            text = "" if pd.isna(value) else str(value)
+            numeric = (
+                column != "table"
+                and text.replace(".", "", 1).replace("-", "", 1).replace("e", "", 1).isdigit()
+            )
+            css = ' class="num"' if numeric else ""
+            if text in ("match", "differs"):
+                css = f' class="verdict-{text}"'
+            cells.append(f"<td{css}>{html.escape(text)}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    cap = f"<caption>{caption}</caption>" if caption else ""
+    return f"<table>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+def _notes(markdown_path: Path) -> list[str]:
+    return [ln[2:] for ln in markdown_path.read_text().splitlines() if ln.startswith("- ")]
+
+
+def _commit(project: Path) -> str:
+    try:
+        head = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=project, capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=project,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+    return head + (" (with uncommitted changes)" if dirty.strip() else "")
+
+
+def build(
+    *,
+    tables_dir: Path,
+    comparisons_dir: Path,
+    ledger_csv: Path,
+    config: dict,
+    inputs: list[Path],
+    data_label: str,
+    synthetic: bool,
+    project: Path,
+) -> str:
+    """The report page as a string."""
+    ledger = pd.read_csv(ledger_csv, dtype={"table": str, "printed": str})
+    chapters = []
+    for key, name in CHAPTERS.items():
+        entries = [e for e in registry.tables().values() if e["chapter"] == key]
+        if not entries:
+            continue
+        items = []
+        for e in entries:
+            frame = pd.read_csv(tables_dir / f"{e['id']}.csv", dtype=str, keep_default_na=False)
+            compared = pd.read_csv(comparisons_dir / f"{e['id']}.csv")
+            counts = compared["verdict"].value_counts()
+            label = title(e["id"], e.get("label"))
+            text = html.escape(f"{e['caption']} Data: {data_label}.")
+            caption = f"<strong>{html.escape(label)}:</strong> {text}"
+            items.append(
+                {
+                    "id": e["id"],
+                    "title": label,
+                    "html": _html_table(frame, caption),
+                    "notes": _notes(tables_dir / f"{e['id']}.md"),
+                    "compared": ", ".join(f"{n} {v}" for v, n in counts.items()) or "none",
+                }
+            )
+        chapters.append({"name": name, "tables": items})
+    summary = ledger_module.summary(ledger).reset_index()
+    inconsistent = ledger_module.inconsistencies(ledger)
+    dz = ledger_module.dz_diagnostics(ledger_module.ledger_reported(ledger))
+    provenance = {
+        "commit": _commit(project),
+        "config": html.escape(yaml.safe_dump(config, sort_keys=False)),
+        "inputs": _html_table(
+            pd.DataFrame({"file": [str(p) for p in inputs], "sha256": [sha256(p) for p in inputs]})
+        ),
+        "packages": _html_table(
+            pd.DataFrame({"package": PACKAGES, "version": [metadata.version(p) for p in PACKAGES]})
+        ),
+    }
+    template = jinja2.Template(
+        resources.files("pipeline").joinpath("templates/report.html.j2").read_text(),
+        autoescape=False,
+        undefined=jinja2.StrictUndefined,
+    )
+    return template.render(
+        title="A Novel Decision-Making Architecture for Human-Robot Collaboration",
+        data_label=html.escape(data_label),
+        synthetic=synthetic,
+        chapters=chapters,
+        ledger_summary=_html_table(summary),
+        n_inconsistent=len(inconsistent),
+        inconsistencies=_html_table(inconsistent),
+        dz=_html_table(dz),
+        provenance=provenance,
+    )
