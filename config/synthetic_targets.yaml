@@ -3,7 +3,8 @@
 # reproduce, written as printed (strings keep the printed precision: the tolerance is half
 # a unit of the last digit), and where the numbers come from. In the ledger these are
 # by construction: agreement with them is no evidence about the thesis. `table` names the
-# thesis table whose means and SDs of that measure the cohort reproduces by construction.
+# thesis table whose means and SDs of that measure the cohort reproduces by construction;
+# `whole_tables` lists tables all of whose numbers follow by construction.
 exp1:
   completion_time:  {source: "Table 5.2", table: "5.2", negotiation: ["440.2", "64.18"], no_negotiation: ["495.8", "57.78"]}
   robot_task_share: {source: "Table 5.2", table: "5.2", negotiation: ["0.451", "0.03"], no_negotiation: ["0.416", "0.021"]}
@@ -29,7 +30,7 @@ exp2:
   robot_task_share: {source: "Table 5.7", table: "5.7", negotiation: ["0.463", "0.038"], wizard: ["0.469", "0.032"]}
   # Table 5.13's z values pin the numbers of participants with 0, 1 and 2 conflicts
   # uniquely (n = 40 per condition); they are used exactly and Table 5.7's SDs follow.
-  conflicts:        {source: "Table 5.13 z values", table: "5.7", negotiation: {0: 24, 1: 10, 2: 6}, wizard: {0: 25, 1: 12, 2: 3}}
+  conflicts:        {source: "Table 5.13 z values", table: "5.7", whole_tables: ["5.12", "5.13"], negotiation: {0: 24, 1: 10, 2: 6}, wizard: {0: 25, 1: 12, 2: 3}}
   anthropomorphism: {source: "Table 5.9", table: "5.9", negotiation: ["2.875", "0.665"], wizard: ["3.025", "0.71"]}
   animacy:          {source: "Table 5.9", table: "5.9", negotiation: ["2.99", "0.73"], wizard: ["3.196", "0.71"]}
   likeability:      {source: "Table 5.9", table: "5.9", negotiation: ["3.615", "0.73"], wizard: ["3.68", "0.67"]}

@@ -16,6 +16,7 @@ import yaml
 from pipeline import compare as comparison
 from pipeline import config as config_module
 from pipeline import ledger, registry, report
+from pipeline.compare import ALL_ROWS
 from pipeline.errors import InputError
 from pipeline.hrc_measures import participant_measures
 from pipeline.hrc_schema import (
@@ -67,6 +68,8 @@ def _calibrated_rows(targets_path: str | None, table: str) -> set[str]:
             if isinstance(value, dict):
                 if value.get("table") == table:
                     yield key
+                if table in value.get("whole_tables", ()):
+                    yield ALL_ROWS
                 yield from walk(value)
 
     return set(walk(yaml.safe_load(Path(targets_path).read_text())))

@@ -15,6 +15,7 @@ import pandas as pd
 
 from pipeline.precision import half_unit
 
+ALL_ROWS = "*"  # in by_construction_rows: every row of the table
 JB_CLAMPS = ("0.5", "1.0000e-03")  # MATLAB jbtest's bounds, printed when p is outside them
 COLUMNS = [
     "table",
@@ -74,7 +75,9 @@ def compare(
                 "difference": difference,
                 "tolerance": tolerance,
                 "verdict": verdict,
-                "kind": "by-construction" if r.row.split("/")[0] in constructed else "data",
+                "kind": "by-construction"
+                if ALL_ROWS in constructed or r.row.split("/")[0] in constructed
+                else "data",
             }
         )
     frame = pd.DataFrame(out, columns=COLUMNS)

@@ -67,6 +67,18 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.9"
     caption: "Mean value and standard deviation of the subjective measures derived from the Godspeed questionnaire (Experiment 2)."
+  - id: table_5_12
+    chapter: "5"
+    builder: conflict_counts
+    experiment: exp2
+    reported: "5.12"
+    caption: "Number of conflicts per condition per occurrence (Experiment 2)."
+  - id: table_5_13
+    chapter: "5"
+    builder: conflict_proportions
+    experiment: exp2
+    reported: "5.13"
+    caption: "The z and p values of the Difference of Proportion test for the number of conflicts (Experiment 2)."
   - id: table_5_14
     chapter: "5"
     builder: attitudes

@@ -135,12 +135,15 @@ def _allowed_values(measure: str) -> np.ndarray:
 
 
 def participant_summaries(
-    targets: Mapping[str, Mapping], n: int, rho: float, rng: np.random.Generator
+    targets: Mapping[str, Mapping],
+    conditions: tuple[str, ...],
+    n: int,
+    rho: float,
+    rng: np.random.Generator,
 ) -> dict[str, np.ndarray]:
     """Per measure an (n, 2) array of per-participant values, columns = conditions."""
     out = {}
     for measure, spec in targets.items():
-        conditions = [c for c in spec if c not in ("source", "table")]
         z = _correlated_normals(n, rho, rng)
         columns = []
         for j, condition in enumerate(conditions):
@@ -196,7 +199,7 @@ def simulate_hrc(
     characters, items = [], []
     for experiment, conditions in HRC_CONDITIONS.items():
         values = participant_summaries(
-            targets[experiment], n_participants, within_subject_correlation, rng
+            targets[experiment], conditions, n_participants, within_subject_correlation, rng
         )
         first = rng.permutation(np.arange(n_participants) % 2)
         for p in range(n_participants):

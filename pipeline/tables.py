@@ -14,7 +14,14 @@ from decimal import ROUND_HALF_UP, Decimal
 import numpy as np
 import pandas as pd
 
-from analysis import anova1, cohens_d, cohens_dz, jarque_bera, tukey_kramer
+from analysis import (
+    anova1,
+    cohens_d,
+    cohens_dz,
+    difference_of_proportions,
+    jarque_bera,
+    tukey_kramer,
+)
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
 from pipeline.hrc_measures import paired_values
 
@@ -195,7 +202,84 @@ def attitudes(
     return BuiltTable(display, _long(records), notes)
 
 
+CONFLICT_CATEGORIES = {0: "no_conflicts", 1: "one_conflict", 2: "two_conflicts"}
+CONFLICT_LABELS = {
+    "no_conflicts": "no conflicts",
+    "one_conflict": "one conflict",
+    "two_conflicts": "two conflicts",
+}
+
+
+def _conflict_counts(measures: pd.DataFrame, experiment: str) -> pd.DataFrame:
+    """Participants per condition with 0, 1, 2 conflicts (more than 2 counted apart)."""
+    wide = paired_values(measures, experiment, "conflicts")
+    counts = {c: wide[c].value_counts() for c in wide.columns}
+    frame = pd.DataFrame(
+        {c: [int(counts[c].get(k, 0)) for k in CONFLICT_CATEGORIES] for c in wide.columns},
+        index=list(CONFLICT_CATEGORIES.values()),
+    )
+    more = {c: int((wide[c] > max(CONFLICT_CATEGORIES)).sum()) for c in wide.columns}
+    if any(more.values()):
+        frame.loc["more_conflicts"] = more
+    return frame
+
+
+def conflict_counts(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Table 5.12: number of participants per condition with no, one and two conflicts."""
+    frame = _conflict_counts(measures, experiment)
+    labels = CONDITION_LABELS[experiment]
+    records = [
+        (row, f"{c}/count", float(frame.loc[row, c])) for row in frame.index for c in frame.columns
+    ]
+    display = (
+        frame.rename(index=lambda r: CONFLICT_LABELS.get(r, "more than two"), columns=labels)
+        .astype(str)
+        .reset_index()
+    )
+    display = display.rename(columns={"index": "Number of conflicts"})
+    notes = (
+        f"Participants per condition (n = {int(frame.iloc[:, 0].sum())}); each participant "
+        "counted once per condition by the conflicts over the whole session.",
+    )
+    return BuiltTable(display, _long(records), notes)
+
+
+def conflict_proportions(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Table 5.13: difference-of-proportion z (Eq 5.1-5.2) per conflict count, with the
+    upper-tail p the thesis prints and the two-sided p."""
+    frame = _conflict_counts(measures, experiment)
+    first, second = frame.columns
+    n1, n2 = int(frame[first].sum()), int(frame[second].sum())
+    rows, records = [], []
+    for category in frame.index:
+        test = difference_of_proportions(
+            int(frame.loc[category, first]), n1, int(frame.loc[category, second]), n2
+        )
+        records += [(category, "z", test.z), (category, "p", test.p_upper)]
+        rows.append(
+            {
+                "Number of Conflicts": CONFLICT_LABELS.get(category, "more than two"),
+                "z": f"{test.z:.4f}",
+                "p": f"{test.p_upper:.3f}",
+                "p (two-sided)": f"{test.p_two_sided:.3f}",
+            }
+        )
+    labels = CONDITION_LABELS[experiment]
+    notes = (
+        f"z compares the share of {labels[first]} participants with that number of conflicts "
+        f"with the share of {labels[second]} participants; p = P(Z > z), one-sided upper "
+        "tail as the thesis prints; the two-sided p is 2 P(Z > |z|).",
+    )
+    return BuiltTable(pd.DataFrame(rows), _long(records), notes)
+
+
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "conflict_counts": conflict_counts,
+    "conflict_proportions": conflict_proportions,
     "normality_effect": normality_effect,
     "descriptives": descriptives,
     "anova": anova,

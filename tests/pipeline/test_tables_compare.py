@@ -108,3 +108,17 @@ def test_interview_tables_count_the_codes(data):
     assert crosstab.display.iloc[-1, -1] == "40"  # grand total
     attitudes = build(registry.entry("table_5_5"), data, alpha=0.05)
     assert attitudes.values["value"].sum() == 80  # 40 participants x 2 conditions
+
+
+def test_conflict_tables_follow_the_counts(data, measures):
+    counts = build(registry.entry("table_5_12"), data, alpha=0.05).values
+    wide = paired_values(measures, "exp2", "conflicts")
+    got = counts.set_index(["row", "column"])["value"]
+    assert got[("no_conflicts", "wizard/count")] == (wide["wizard"] == 0).sum()
+    assert got[("two_conflicts", "negotiation/count")] == (wide["negotiation"] == 2).sum()
+    tests = build(registry.entry("table_5_13"), data, alpha=0.05).values.set_index(["row", "column"])
+    n0, n1 = (wide["negotiation"] == 0).sum(), (wide["wizard"] == 0).sum()
+    pooled = (n0 + n1) / 80
+    z = (n0 / 40 - n1 / 40) / np.sqrt(pooled * (1 - pooled) * (2 / 40))  # Eq 5.1-5.2 by hand
+    assert tests.loc[("no_conflicts", "z"), "value"] == pytest.approx(z)
+    assert tests.loc[("no_conflicts", "p"), "value"] == pytest.approx(stats.norm.sf(z))
