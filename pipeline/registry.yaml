@@ -102,6 +102,30 @@ tables:
     experiment: exp2
     reported: "text_5.8.2"
     caption: "Preferred condition by the condition found more like a human partner (Section 5.8.2)."
+  - id: table_within_exp1
+    chapter: "5"
+    label: "Within-subject re-analysis, Experiment 1"
+    builder: within_subject
+    experiment: exp1
+    measures: [completion_time, robot_task_share, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "none"
+    caption: "The thesis's test (one-way ANOVA) beside the paired tests the within-subject design calls for (Experiment 1)."
+    options:
+      # smallest differences of interest, raw units (this project's choice): 30 s of
+      # completion time, 2 points of robot share, half a conflict, half a Godspeed point
+      equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
+  - id: table_within_exp2
+    chapter: "5"
+    label: "Within-subject re-analysis, Experiment 2"
+    builder: within_subject
+    experiment: exp2
+    measures: [completion_time, robot_task_share, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "none"
+    caption: "The thesis's test (one-way ANOVA) beside the paired tests the within-subject design calls for (Experiment 2)."
+    options:
+      # smallest differences of interest, raw units (this project's choice): 30 s of
+      # completion time, 2 points of robot share, half a conflict, half a Godspeed point
+      equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
   - id: table_A_1
     chapter: "A"
     builder: anova

@@ -22,6 +22,7 @@ from analysis import (
     jarque_bera,
     tukey_kramer,
 )
+from analysis.within_subject import holm, paired_comparison
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
 from pipeline.hrc_measures import paired_values
 
@@ -277,7 +278,58 @@ def conflict_proportions(
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
+def within_subject(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    equivalence_bounds: Mapping[str, float],
+) -> BuiltTable:
+    """The thesis's test beside what the within-subject design calls for, per measure:
+    paired t (Holm-corrected across the measures), Wilcoxon signed-rank, repeated-measures
+    ANOVA, and a paired TOST equivalence test with bounds in raw units."""
+    results = {}
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        first, second = (wide[c].to_numpy() for c in wide.columns)
+        results[measure] = paired_comparison(first, second, equivalence_bounds[measure])
+    holm_p = dict(zip(results, holm([r.t_p for r in results.values()]), strict=True))
+    rows, records = [], []
+    for measure, r in results.items():
+        records += [(measure, k, getattr(r, k)) for k in ("anova_f", "anova_p", "t", "t_p", "rm_f")]
+        records.append((measure, "t_p_holm", float(holm_p[measure])))
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Difference": f"{r.mean_difference:.4g}",
+                f"ANOVA F(1, {2 * r.n - 2})": f"{r.anova_f:.3f}",
+                "p (ANOVA)": f"{r.anova_p:.4g}",
+                f"paired t({r.n - 1})": f"{r.t:.3f}",
+                "p (paired t)": f"{r.t_p:.4g}",
+                "p (Holm)": f"{holm_p[measure]:.4g}",
+                "Wilcoxon W": f"{r.wilcoxon_w:g}",
+                "p (Wilcoxon)": f"{r.wilcoxon_p:.4g}",
+                f"RM-ANOVA F(1, {r.n - 1})": f"{r.rm_f:.3f}",
+                "p (RM-ANOVA)": f"{r.rm_p:.4g}",
+                "TOST bound": f"+-{r.tost_bound:g}",
+                "p (TOST)": f"{r.tost_p:.4g}",
+            }
+        )
+    labels = list(CONDITION_LABELS[experiment].values())
+    notes = (
+        f"Difference = {labels[0]} minus {labels[1]}, per participant. The thesis's test is the "
+        "one-way ANOVA treating the conditions as independent groups; the paired tests use each "
+        "participant as their own control.",
+        "Holm correction across the measures of this table (paired t). TOST: both one-sided "
+        "paired t tests against the bounds; p < alpha supports equivalence within the bound. "
+        "Bounds are this project's smallest differences of interest (pipeline/registry.yaml), "
+        "not the thesis's.",
+    )
+    return BuiltTable(pd.DataFrame(rows), _long(records), notes)
+
+
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "within_subject": within_subject,
     "conflict_counts": conflict_counts,
     "conflict_proportions": conflict_proportions,
     "normality_effect": normality_effect,
@@ -294,4 +346,7 @@ def build(entry: Mapping, data: Mapping[str, pd.DataFrame], alpha: float) -> Bui
     if experiment not in HRC_CONDITIONS:
         raise ValueError(f"unknown experiment {experiment!r} in registry entry {entry['id']}")
     frame = data[entry.get("dataset", "measures")]
-    return BUILDERS[entry["builder"]](frame, experiment, list(entry.get("measures", [])), alpha)
+    builder = BUILDERS[entry["builder"]]
+    return builder(
+        frame, experiment, list(entry.get("measures", [])), alpha, **entry.get("options", {})
+    )

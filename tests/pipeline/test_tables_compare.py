@@ -116,9 +116,22 @@ def test_conflict_tables_follow_the_counts(data, measures):
     got = counts.set_index(["row", "column"])["value"]
     assert got[("no_conflicts", "wizard/count")] == (wide["wizard"] == 0).sum()
     assert got[("two_conflicts", "negotiation/count")] == (wide["negotiation"] == 2).sum()
-    tests = build(registry.entry("table_5_13"), data, alpha=0.05).values.set_index(["row", "column"])
+    built = build(registry.entry("table_5_13"), data, alpha=0.05)
+    tests = built.values.set_index(["row", "column"])
     n0, n1 = (wide["negotiation"] == 0).sum(), (wide["wizard"] == 0).sum()
     pooled = (n0 + n1) / 80
     z = (n0 / 40 - n1 / 40) / np.sqrt(pooled * (1 - pooled) * (2 / 40))  # Eq 5.1-5.2 by hand
     assert tests.loc[("no_conflicts", "z"), "value"] == pytest.approx(z)
     assert tests.loc[("no_conflicts", "p"), "value"] == pytest.approx(stats.norm.sf(z))
+
+
+def test_within_subject_table_matches_the_analysis(data, measures):
+    from analysis.within_subject import paired_comparison
+
+    built = build(registry.entry("table_within_exp1"), data, alpha=0.05)
+    values = built.values.set_index(["row", "column"])["value"]
+    wide = paired_values(measures, "exp1", "animacy")
+    ref = paired_comparison(wide["negotiation"].to_numpy(), wide["no_negotiation"].to_numpy(), 0.5)
+    assert values[("animacy", "t")] == pytest.approx(ref.t)
+    assert values[("animacy", "t_p_holm")] >= values[("animacy", "t_p")]
+    assert len(built.display) == 8
