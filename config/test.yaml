@@ -16,4 +16,15 @@ synthetic:
 analysis:
   alpha: 0.05
 
+# Bayesian comparison of Tables 5.10-5.11 (Section 5.8.2): the conventions the thesis
+# leaves implicit. The ROPEs of the objective measures are Table 5.10's; Table 5.11 is not
+# legible, so 0.1 for the Godspeed dimensions is an assumption.
+bayes:
+  x: negotiation
+  normalise: max
+  runs: 1
+  rope: {robot_task_share: 0.1, completion_time: 0.1, conflicts: 0.5, anthropomorphism: 0.1,
+         animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1}
+  lower_is_better: [completion_time, conflicts]
+
 reported: data/reported/chapter5.csv

@@ -84,7 +84,8 @@ def _table(args: argparse.Namespace) -> None:
         data = {"interviews": read_validated(Path(args.interviews), INTERVIEWS_SCHEMA)}
     else:
         data = {"measures": pd.read_csv(args.measures)}
-    built = build(entry, data, args.alpha)
+    settings = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
+    built = build(entry, data, args.alpha, settings)
     caption = caption_with_source(entry["caption"], args.data_label)
     write_all(args.id, caption, built, Path(args.prefix), entry.get("label"))
     reported = comparison.read_reported(args.reported)
@@ -175,6 +176,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--interviews", help="interviews.csv (tables of interview codes)")
     p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
     p.add_argument("--alpha", type=float, default=0.05, help="JB significance level")
+    p.add_argument("--config", help="the run's resolved config (for tables with a config_section)")
     p.add_argument("--data-label", required=True, help="data source named in the caption")
     p.add_argument("--targets", help="synthetic targets YAML: marks by-construction numbers")
     p.add_argument("--prefix", required=True, help="output stem, e.g. reports/tables/table_5_1")

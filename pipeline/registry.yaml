@@ -2,7 +2,8 @@
 # id: output stem under reports/tables/; builder: a function in pipeline/tables.py;
 # reported: the table key in data/reported/chapter5.csv; caption: the thesis's caption;
 # dataset: measures (per-participant measures, the default) or interviews; label: how
-# tables the thesis does not number are titled.
+# tables the thesis does not number are titled; options: builder arguments; config_section:
+# a config section whose keys are passed to the builder too (conventions users may change).
 tables:
   - id: table_5_1
     chapter: "5"
@@ -67,6 +68,22 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.9"
     caption: "Mean value and standard deviation of the subjective measures derived from the Godspeed questionnaire (Experiment 2)."
+  - id: table_5_10
+    chapter: "5"
+    builder: bayes_rope
+    config_section: bayes
+    experiment: exp2
+    measures: [robot_task_share, completion_time, conflicts]
+    reported: "5.10"
+    caption: "Bayesian comparison of the model and human decision-maker for objective measures."
+  - id: table_5_11
+    chapter: "5"
+    builder: bayes_rope
+    config_section: bayes
+    experiment: exp2
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "5.11"
+    caption: "Bayesian comparison of the model and human decision-maker for subjective measures."
   - id: table_5_12
     chapter: "5"
     builder: conflict_counts

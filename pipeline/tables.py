@@ -22,6 +22,8 @@ from analysis import (
     jarque_bera,
     tukey_kramer,
 )
+from analysis.bayesian import correlated_ttest
+from analysis.bayesian import normalise as normalise_pair
 from analysis.within_subject import holm, paired_comparison
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
 from pipeline.hrc_measures import paired_values
@@ -328,7 +330,66 @@ def within_subject(
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
+BAYES_COLUMNS = ("model_better", "negligible", "human_better")
+OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human"}
+
+
+def bayes_rope(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    *,
+    x: str,
+    normalise: str,
+    runs: int,
+    rope: Mapping[str, float],
+    lower_is_better: list[str],
+    divisor: Mapping[str, float] | None = None,
+) -> BuiltTable:
+    """Tables 5.10 / 5.11: Bayesian correlated t-test of the model against the other
+    condition with a ROPE, every convention the thesis leaves implicit set in the config."""
+    conditions = HRC_CONDITIONS[experiment]
+    if x not in conditions:
+        raise ValueError(f"bayes.x must be one of {list(conditions)}, got {x!r}")
+    y = next(c for c in conditions if c != x)
+    rows, records = [], []
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        nx, ny = normalise_pair(
+            wide[x].to_numpy(), wide[y].to_numpy(), normalise, (divisor or {}).get(measure)
+        )
+        result = correlated_ttest(nx, ny, rope=rope[measure], runs=runs)
+        # P(y - x < -rope) is "y is lower"; which tail means "the model is better" depends on
+        # the measure's direction and on which condition is y
+        y_lower, y_higher = result.p_below, result.p_above
+        model_lower = y_lower if y == "negotiation" else y_higher
+        model_higher = y_higher if y == "negotiation" else y_lower
+        if measure in lower_is_better:
+            model_better, other_better = model_lower, model_higher
+        else:
+            model_better, other_better = model_higher, model_lower
+        values = dict(zip(BAYES_COLUMNS, (model_better, result.p_rope, other_better), strict=True))
+        records += [(measure, k, v) for k, v in values.items()] + [(measure, "rope", rope[measure])]
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Model is better": f"{model_better:.3g}",
+                "Difference is negligible": f"{result.p_rope:.10g}",
+                f"{OTHER_LABEL[experiment]} is better": f"{other_better:.3g}",
+                "ROPE": f"{rope[measure]:g}",
+            }
+        )
+    notes = (
+        f"baycomp correlated t-test of {y} minus {x} (Nadeau-Bengio correction with "
+        f"{runs} run(s)), data normalised: {normalise}. 'Model is better' reads the lower tail "
+        f"for {', '.join(lower_is_better)} (lower is better) and the upper tail otherwise.",
+    )
+    return BuiltTable(pd.DataFrame(rows), _long(records), notes)
+
+
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "bayes_rope": bayes_rope,
     "within_subject": within_subject,
     "conflict_counts": conflict_counts,
     "conflict_proportions": conflict_proportions,
@@ -340,13 +401,20 @@ BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
 }
 
 
-def build(entry: Mapping, data: Mapping[str, pd.DataFrame], alpha: float) -> BuiltTable:
-    """Build one registry entry from its dataset ("measures" unless the entry names another)."""
+def build(
+    entry: Mapping,
+    data: Mapping[str, pd.DataFrame],
+    alpha: float,
+    settings: Mapping[str, Mapping] | None = None,
+) -> BuiltTable:
+    """Build one registry entry from its dataset ("measures" unless the entry names another),
+    with the entry's options and, for entries naming a config section, that section."""
     experiment = entry["experiment"]
     if experiment not in HRC_CONDITIONS:
         raise ValueError(f"unknown experiment {experiment!r} in registry entry {entry['id']}")
     frame = data[entry.get("dataset", "measures")]
+    options = dict(entry.get("options", {}))
+    if "config_section" in entry:
+        options |= (settings or {}).get(entry["config_section"], {})
     builder = BUILDERS[entry["builder"]]
-    return builder(
-        frame, experiment, list(entry.get("measures", [])), alpha, **entry.get("options", {})
-    )
+    return builder(frame, experiment, list(entry.get("measures", [])), alpha, **options)

@@ -6,6 +6,7 @@ rule table:
         data=table_data,
         reported=config["reported"],
         targets=[TARGETS] if TARGETS else [],
+        config="results/config.resolved.yaml",
         code=CODE,
     output:
         md="reports/tables/{table}.md",
@@ -25,7 +26,8 @@ rule table:
         "logs/tables/{table}.log",
     shell:
         "{params.python} -m pipeline table --id {wildcards.table} --{params.dataset} {input.data}"
-        " --reported {input.reported} --alpha {params.alpha} --data-label '{params.label}'"
+        " --reported {input.reported} --alpha {params.alpha} --config {input.config}"
+        " --data-label '{params.label}'"
         " {params.targets} --prefix {params.prefix} --comparison {output.comparison}"
         " 2> {log} || (cat {log} >&2; exit 1)"
 

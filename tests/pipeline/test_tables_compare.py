@@ -3,6 +3,7 @@
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from scipy import stats
 
 from pipeline import registry
@@ -36,9 +37,10 @@ def test_format_p_prints_matlab_clamps():
     assert format_p(0.02678) == "0.0268"
 
 
-def test_every_registry_entry_builds_and_renders(data):
+def test_every_registry_entry_builds_and_renders(data, root):
+    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
     for table_id, entry in registry.tables().items():
-        built = build(entry, data, alpha=0.05)
+        built = build(entry, data, 0.05, settings)
         assert not built.display.empty and not built.values.empty
         assert built.values["value"].notna().all()
         assert markdown(table_id, "caption", built).startswith("**Table ")
@@ -135,3 +137,33 @@ def test_within_subject_table_matches_the_analysis(data, measures):
     assert values[("animacy", "t")] == pytest.approx(ref.t)
     assert values[("animacy", "t_p_holm")] >= values[("animacy", "t_p")]
     assert len(built.display) == 8
+
+
+BAYES = {
+    "normalise": "max",
+    "runs": 1,
+    "lower_is_better": ["completion_time", "conflicts"],
+    "rope": {"robot_task_share": 0.1, "completion_time": 0.1, "conflicts": 0.5},
+}
+
+
+def test_bayes_table_labels_tails_by_direction_not_by_argument_order(data):
+    entry = registry.entry("table_5_10")
+    as_x = build(entry, data, 0.05, {"bayes": {**BAYES, "x": "negotiation"}}).values
+    as_y = build(entry, data, 0.05, {"bayes": {**BAYES, "x": "wizard"}}).values
+    pd.testing.assert_frame_equal(as_x, as_y)
+    values = as_x.set_index(["row", "column"])["value"]
+    parts = [values[("conflicts", c)] for c in ("model_better", "negligible", "human_better")]
+    assert sum(parts) == pytest.approx(1.0)
+
+
+def test_bayes_model_better_is_the_lower_tail_for_times(data, measures):
+    from analysis.bayesian import correlated_ttest, normalise
+
+    entry = registry.entry("table_5_10")
+    values = build(entry, data, 0.05, {"bayes": {**BAYES, "x": "negotiation"}}).values
+    wide = paired_values(measures, "exp2", "completion_time")
+    x, y = normalise(wide["negotiation"].to_numpy(), wide["wizard"].to_numpy(), "max")
+    ref = correlated_ttest(x, y, rope=0.1)  # y - x = wizard - model
+    got = values.set_index(["row", "column"])["value"]
+    assert got[("completion_time", "model_better")] == pytest.approx(ref.p_above)  # model faster

@@ -1,0 +1,65 @@
+"""Bayesian comparison of two conditions with a region of practical equivalence (ROPE).
+
+The thesis compares the model with the human wizard by the Bayesian correlated t-test of
+Benavoli et al. (baycomp): the posterior of the mean difference is a Student t with n-1
+degrees of freedom, and the probabilities that it lies below -rope, inside [-rope, rope]
+or above +rope are read off its distribution function. Every convention the thesis leaves
+implicit is a parameter here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from baycomp import CorrelatedTTest
+
+Normalisation = Literal["max", "fixed", "none"]
+
+
+@dataclass(frozen=True)
+class RopeComparison:
+    """Posterior of mean(y - x) and the probabilities either side of and inside the ROPE."""
+
+    mean: float
+    scale: float
+    df: int
+    rope: float
+    p_below: float  # P(y - x < -rope)
+    p_rope: float
+    p_above: float  # P(y - x > +rope)
+
+
+def normalise(x: np.ndarray, y: np.ndarray, how: Normalisation, divisor: float | None = None):
+    """Both samples divided by the maximum over both ('max', as the thesis's text says), by
+    a fixed divisor ('fixed'), or left alone ('none')."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if how == "max":
+        scale = max(x.max(), y.max())
+    elif how == "fixed":
+        if not divisor:
+            raise ValueError("normalisation 'fixed' needs a non-zero divisor")
+        scale = divisor
+    elif how == "none":
+        scale = 1.0
+    else:
+        raise ValueError(f"normalisation must be 'max', 'fixed' or 'none', got {how!r}")
+    return x / scale, y / scale
+
+
+def correlated_ttest(x: np.ndarray, y: np.ndarray, rope: float, runs: int = 1) -> RopeComparison:
+    """baycomp's correlated t-test of y - x (Nadeau-Bengio variance correction with
+    n / runs folds), with its posterior parameters."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    mean, var, df = CorrelatedTTest.compute_statistics(x, y, runs)
+    p_below, p_rope, p_above = CorrelatedTTest.probs(x, y, rope=rope, runs=runs)
+    return RopeComparison(
+        mean=float(mean),
+        scale=float(np.sqrt(var)),
+        df=int(df),
+        rope=float(rope),
+        p_below=float(p_below),
+        p_rope=float(p_rope),
+        p_above=float(p_above),
+    )

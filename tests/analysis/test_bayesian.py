@@ -1,0 +1,39 @@
+"""The baycomp wrapper against the closed-form posterior (Student t with n-1 df)."""
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from analysis.bayesian import correlated_ttest, normalise
+
+
+@pytest.fixture
+def pair():
+    rng = np.random.default_rng(21)
+    x = rng.normal(0.46, 0.04, 40)
+    return x, x + rng.normal(0.006, 0.03, 40)
+
+
+def test_probabilities_equal_the_hand_computed_posterior(pair):
+    x, y = pair
+    rope = 0.01
+    result = correlated_ttest(x, y, rope=rope, runs=1)
+    diff = y - x
+    n = diff.size
+    scale = np.sqrt(diff.var(ddof=1) * (1 / n + 1 / (n - 1)))  # Nadeau-Bengio, n folds
+    posterior = stats.t(df=n - 1, loc=diff.mean(), scale=scale)
+    assert result.scale == pytest.approx(scale) and result.df == n - 1
+    assert result.p_below == pytest.approx(posterior.cdf(-rope), rel=1e-9)
+    assert result.p_above == pytest.approx(posterior.sf(rope), rel=1e-9)
+    assert result.p_rope == pytest.approx(posterior.cdf(rope) - posterior.cdf(-rope), rel=1e-9)
+    assert result.p_below + result.p_rope + result.p_above == pytest.approx(1.0)
+
+
+def test_normalisations(pair):
+    x, y = pair
+    nx, ny = normalise(x, y, "max")
+    assert max(nx.max(), ny.max()) == pytest.approx(1.0)
+    fx, _ = normalise(x, y, "fixed", divisor=2.0)
+    np.testing.assert_allclose(fx, x / 2)
+    with pytest.raises(ValueError, match="divisor"):
+        normalise(x, y, "fixed")
