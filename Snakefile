@@ -29,6 +29,7 @@ rule all:
     default_target: True
     input:
         TABLE_OUTPUTS,
+        FIGURE_OUTPUTS,
         "reports/ledger.md",
         "reports/report.html",
         "reports/manifest.sha256",

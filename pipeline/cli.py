@@ -95,6 +95,18 @@ def _table(args: argparse.Namespace) -> None:
     write_csv(args.comparison, result)
 
 
+def _figure(args: argparse.Namespace) -> None:
+    from pipeline import figures  # matplotlib only where figures are drawn
+
+    entry = registry.entry(args.id)
+    caption = f"{title_of_figure(args.id)}: {entry['caption']} Data: {args.data_label}."
+    figures.render(entry, pd.read_csv(args.measures), caption, Path(args.prefix))
+
+
+def title_of_figure(figure_id: str) -> str:
+    return "Figure " + figure_id.removeprefix("fig_").replace("_", ".")
+
+
 def _ledger(args: argparse.Namespace) -> None:
     reported = comparison.read_reported(args.reported)
     frames = [pd.read_csv(p, dtype={"table": str, "printed": str}) for p in args.comparisons]
@@ -113,6 +125,7 @@ def _fingerprint(args: argparse.Namespace) -> None:
 def _report(args: argparse.Namespace) -> None:
     page = report.build(
         tables_dir=Path(args.tables_dir),
+        figures_dir=Path(args.figures_dir),
         comparisons_dir=Path(args.comparisons_dir),
         ledger_csv=Path(args.ledger),
         config=yaml.safe_load(Path(args.config).read_text()),
@@ -183,6 +196,13 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--comparison", required=True, help="output comparison CSV")
     p.set_defaults(func=_table)
 
+    p = sub.add_parser("figure", help="draw one registry figure as PNG and PDF")
+    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.figures())}")
+    p.add_argument("--measures", required=True, help="participant_measures.csv")
+    p.add_argument("--data-label", required=True, help="data source named in the caption")
+    p.add_argument("--prefix", required=True, help="output stem, e.g. reports/figures/fig_5_2")
+    p.set_defaults(func=_figure)
+
     p = sub.add_parser("ledger", help="the reproduction ledger: derived, data, by-construction")
     p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
     p.add_argument("--comparisons", nargs="+", required=True, help="per-table comparison CSVs")
@@ -199,6 +219,7 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("report", help="the HTML report: tables by chapter, ledger, provenance")
     p.add_argument("--tables-dir", required=True)
+    p.add_argument("--figures-dir", required=True)
     p.add_argument("--comparisons-dir", required=True)
     p.add_argument("--ledger", required=True, help="reports/ledger.csv")
     p.add_argument("--config", required=True, help="the run's resolved config YAML")

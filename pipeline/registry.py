@@ -9,19 +9,32 @@ import yaml
 
 
 @lru_cache(maxsize=1)
-def tables() -> dict[str, dict]:
-    """Registry entries by id, in the order the thesis prints them."""
-    text = resources.files("pipeline").joinpath("registry.yaml").read_text()
-    entries = yaml.safe_load(text)["tables"]
+def _registry() -> dict:
+    return yaml.safe_load(resources.files("pipeline").joinpath("registry.yaml").read_text())
+
+
+def _by_id(kind: str) -> dict[str, dict]:
+    entries = _registry()[kind]
     out = {e["id"]: e for e in entries}
     if len(out) != len(entries):
-        raise ValueError("pipeline/registry.yaml: duplicate table ids")
+        raise ValueError(f"pipeline/registry.yaml: duplicate {kind} ids")
     return out
 
 
+def tables() -> dict[str, dict]:
+    """Table entries by id, in the order the thesis prints them."""
+    return _by_id("tables")
+
+
+def figures() -> dict[str, dict]:
+    """Figure entries by id, in the order the thesis prints them."""
+    return _by_id("figures")
+
+
 def entry(table_id: str) -> dict:
-    """One registry entry; a clear error for an unknown id."""
+    """One table or figure entry; a clear error for an unknown id."""
+    known = tables() | figures()
     try:
-        return tables()[table_id]
+        return known[table_id]
     except KeyError:
-        raise KeyError(f"unknown table {table_id!r}; known: {', '.join(tables())}") from None
+        raise KeyError(f"unknown exhibit {table_id!r}; known: {', '.join(known)}") from None

@@ -255,3 +255,54 @@ tables:
     measures: [perceived_safety]
     reported: "A.16"
     caption: "ANOVA Table for the Godspeed Perceived Safety in the second experiment."
+
+# Figures: id -> reports/figures/<id>.png and .pdf; builder: a function in pipeline/figures.py.
+figures:
+  - id: fig_5_2
+    chapter: "5"
+    builder: godspeed_bars
+    experiment: exp1
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    caption: "Bar graph for Godspeed questionnaire. Mean values of all categories for the first experiment. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_5_5
+    chapter: "5"
+    builder: godspeed_bars
+    experiment: exp2
+    measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    caption: "Bar graph for the Godspeed questionnaire. Mean value of all categories for the second experiment. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_A_1
+    chapter: "A"
+    builder: boxplots
+    experiment: exp1
+    measures: [completion_time, robot_task_share, conflicts]
+    caption: "Boxplots for 3 objective measures: a. Task Completion Time, b. Robot Task Share and c. Number of Conflicts for the first HRC experiment."
+  - id: fig_A_2
+    chapter: "A"
+    builder: boxplots
+    experiment: exp1
+    measures: [anthropomorphism, perceived_intelligence]
+    caption: "Boxplots for 2 of subjective measures with significant difference between two conditions: a. Anthropomorphism, b. Perceived Intelligence in the first HRC experiment."
+  - id: fig_A_3
+    chapter: "A"
+    builder: boxplots
+    experiment: exp1
+    measures: [animacy, likeability, perceived_safety]
+    caption: "Boxplots for 3 of subjective measures: a. Animacy, b. Likeability and c. Perceived Safety in the first HRC experiment."
+  - id: fig_A_4
+    chapter: "A"
+    builder: boxplots
+    experiment: exp2
+    measures: [completion_time, robot_task_share, conflicts]
+    caption: "Boxplots for 3 objective measures: a. Task Completion Time, b. Robot Task Share and c. Number of Conflicts for the second HRC experiment."
+  - id: fig_A_5
+    chapter: "A"
+    builder: boxplots
+    experiment: exp2
+    measures: [perceived_intelligence, perceived_safety]
+    caption: "Boxplots for 2 other subjective measures: a. Perceived Intelligence, b. Perceived Safety in the second HRC experiment."
+  - id: fig_A_6
+    chapter: "A"
+    builder: boxplots
+    experiment: exp2
+    measures: [anthropomorphism, animacy, likeability]
+    caption: "Boxplots for 3 subjective measures: a. Anthropomorphism, b. Animacy and c. Likeability in the second HRC experiment."

@@ -7,6 +7,7 @@ and a page laid out like the thesis reads better for a reviewer.
 
 from __future__ import annotations
 
+import base64
 import html
 import subprocess
 from importlib import metadata, resources
@@ -64,6 +65,22 @@ def _html_table(frame: pd.DataFrame, caption: str | None = None) -> str:
     return f"<table>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
 
 
+def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
+    """A figure embedded as a base64 PNG, so the page stays one self-contained file."""
+    number = entry["id"].removeprefix("fig_").replace("_", ".")
+    png = base64.b64encode((figures_dir / f"{entry['id']}.png").read_bytes()).decode()
+    caption = html.escape(f"{entry['caption']} Data: {data_label}.")
+    return {
+        "id": entry["id"],
+        "title": f"Figure {number}",
+        "html": f'<figure><img src="data:image/png;base64,{png}" alt="Figure {number}" '
+        f'style="max-width:100%"><figcaption><strong>Figure {number}:</strong> {caption}'
+        "</figcaption></figure>",
+        "notes": [],
+        "compared": None,
+    }
+
+
 def _notes(markdown_path: Path) -> list[str]:
     return [ln[2:] for ln in markdown_path.read_text().splitlines() if ln.startswith("- ")]
 
@@ -88,6 +105,7 @@ def _commit(project: Path) -> str:
 def build(
     *,
     tables_dir: Path,
+    figures_dir: Path,
     comparisons_dir: Path,
     ledger_csv: Path,
     config: dict,
@@ -101,9 +119,13 @@ def build(
     chapters = []
     for key, name in CHAPTERS.items():
         entries = [e for e in registry.tables().values() if e["chapter"] == key]
-        if not entries:
+        if not entries and not any(f["chapter"] == key for f in registry.figures().values()):
             continue
-        items = []
+        items = [
+            _figure_item(e, figures_dir, data_label)
+            for e in registry.figures().values()
+            if e["chapter"] == key
+        ]
         for e in entries:
             frame = pd.read_csv(tables_dir / f"{e['id']}.csv", dtype=str, keep_default_na=False)
             compared = pd.read_csv(comparisons_dir / f"{e['id']}.csv")

@@ -36,6 +36,8 @@ else:
     INTERVIEWS = config["input"]["interviews"]
 
 TABLES = list(registry.tables())
+FIGURES = list(registry.figures())
+FIGURE_OUTPUTS = [f"reports/figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf")]
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
 
 
@@ -53,3 +55,4 @@ def table_dataset(wildcards):
 
 wildcard_constraints:
     table="|".join(TABLES),
+    figure="|".join(FIGURES),

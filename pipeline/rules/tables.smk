@@ -32,6 +32,27 @@ rule table:
         " 2> {log} || (cat {log} >&2; exit 1)"
 
 
+rule figure:
+    input:
+        measures="results/hrc/participant_measures.csv",
+        code=CODE,
+    output:
+        png="reports/figures/{figure}.png",
+        pdf="reports/figures/{figure}.pdf",
+    params:
+        python=PYTHON,
+        label=DATA_LABEL,
+        prefix=lambda wildcards: f"reports/figures/{wildcards.figure}",
+    conda:
+        ENV
+    log:
+        "logs/figures/{figure}.log",
+    shell:
+        "{params.python} -m pipeline figure --id {wildcards.figure} --measures {input.measures}"
+        " --data-label '{params.label}' --prefix {params.prefix} 2> {log}"
+        " || (cat {log} >&2; exit 1)"
+
+
 rule ledger:
     input:
         reported=config["reported"],
@@ -56,6 +77,7 @@ rule ledger:
 rule report:
     input:
         tables=TABLE_OUTPUTS,
+        figures=FIGURE_OUTPUTS,
         comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
         ledger="reports/ledger.csv",
         config="results/config.resolved.yaml",
@@ -74,7 +96,7 @@ rule report:
     log:
         "logs/report.log",
     shell:
-        "{params.python} -m pipeline report --tables-dir reports/tables"
+        "{params.python} -m pipeline report --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison --ledger {input.ledger} --config {input.config}"
         " --inputs {input.data} --data-label '{params.label}' {params.synthetic}"
         " --project {params.project} --out {output} 2> {log} || (cat {log} >&2; exit 1)"
@@ -83,6 +105,7 @@ rule report:
 rule manifest:
     input:
         TABLE_OUTPUTS,
+        FIGURE_OUTPUTS,
         expand("reports/comparison/{table}.csv", table=TABLES),
         "reports/ledger.csv",
         "reports/ledger.md",

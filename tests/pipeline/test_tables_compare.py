@@ -167,3 +167,17 @@ def test_bayes_model_better_is_the_lower_tail_for_times(data, measures):
     ref = correlated_ttest(x, y, rope=0.1)  # y - x = wizard - model
     got = values.set_index(["row", "column"])["value"]
     assert got[("completion_time", "model_better")] == pytest.approx(ref.p_above)  # model faster
+
+
+def test_figures_render_the_same_bytes_twice(measures, tmp_path):
+    from pipeline import figures
+
+    entry = registry.entry("fig_5_5")
+    outputs = []
+    for name in ("a", "b"):
+        figures.render(entry, measures, "Figure 5.5: caption. Data: test.", tmp_path / name)
+        outputs.append(
+            ((tmp_path / f"{name}.png").read_bytes(), (tmp_path / f"{name}.pdf").read_bytes())
+        )
+    assert outputs[0] == outputs[1]
+    assert outputs[0][0][:8] == b"\x89PNG\r\n\x1a\n" and outputs[0][1][:5] == b"%PDF-"

@@ -1,0 +1,106 @@
+"""Figures in the thesis's look (MATLAB-style bars and boxplots), as PNG and PDF.
+
+Godspeed bar graphs with +-1 SEM error bars (Figs 5.2, 5.5) and the boxplots of
+Appendix A (Figs A.1-A.6). The caption printed under each figure names the data source
+and seed. Output bytes are reproducible: no timestamps in the files.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from pipeline.constants import CONDITION_LABELS, GODSPEED_SCALE, MEASURE_LABELS  # noqa: E402
+from pipeline.hrc_measures import paired_values  # noqa: E402
+
+MATLAB_COLOURS = ("#0072BD", "#D95319")  # MATLAB's first two default line colours
+UNITS = {
+    "completion_time": "time (s)",
+    "robot_task_share": "share of blocks",
+    "conflicts": "number of conflicts",
+}
+
+
+def godspeed_bars(measures: pd.DataFrame, experiment: str, items: list[str]) -> plt.Figure:
+    """Mean per Godspeed dimension and condition, error bars +-1 SEM (Figs 5.2, 5.5)."""
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    labels = CONDITION_LABELS[experiment]
+    positions = np.arange(len(items))
+    width = 0.38
+    for k, condition in enumerate(labels):
+        means, sems = [], []
+        for measure in items:
+            values = paired_values(measures, experiment, measure)[condition]
+            means.append(values.mean())
+            sems.append(values.std(ddof=1) / np.sqrt(values.size))
+        ax.bar(
+            positions + (k - 0.5) * width,
+            means,
+            width,
+            yerr=sems,
+            capsize=4,
+            color=MATLAB_COLOURS[k],
+            edgecolor="black",
+            linewidth=0.6,
+            label=labels[condition],
+            error_kw={"elinewidth": 1.0},
+        )
+    ax.set_xticks(positions, [MEASURE_LABELS[m].replace(" ", "\n") for m in items])
+    ax.set_ylim(GODSPEED_SCALE[0] - 1, GODSPEED_SCALE[1])
+    ax.set_ylabel("mean score (1-5)")
+    ax.legend(loc="upper left", frameon=True)
+    ax.grid(axis="y", color="0.9")
+    ax.set_axisbelow(True)
+    return fig
+
+
+def boxplots(measures: pd.DataFrame, experiment: str, items: list[str]) -> plt.Figure:
+    """One MATLAB-style boxplot panel per measure, conditions side by side (Figs A.1-A.6)."""
+    fig, axes = plt.subplots(1, len(items), figsize=(3.3 * len(items), 3.8), squeeze=False)
+    labels = CONDITION_LABELS[experiment]
+    for k, (ax, measure) in enumerate(zip(axes[0], items, strict=True)):
+        wide = paired_values(measures, experiment, measure)
+        ax.boxplot(
+            [wide[c].to_numpy() for c in labels],
+            tick_labels=[labels[c] for c in labels],
+            widths=0.5,
+            whis=1.5,
+            boxprops={"color": MATLAB_COLOURS[0]},
+            medianprops={"color": "red"},
+            whiskerprops={"color": "black", "linestyle": "--"},
+            capprops={"color": "black"},
+            flierprops={"marker": "+", "markeredgecolor": "red", "markersize": 6},
+        )
+        ax.set_title(f"{chr(97 + k)}. {MEASURE_LABELS[measure]}", fontsize=10)
+        ax.set_ylabel(UNITS.get(measure, "mean score (1-5)"))
+        ax.tick_params(axis="x", labelsize=8)
+    return fig
+
+
+FIGURES: Mapping[str, Callable[..., plt.Figure]] = {
+    "godspeed_bars": godspeed_bars,
+    "boxplots": boxplots,
+}
+
+
+def render(entry: Mapping, measures: pd.DataFrame, caption: str, prefix: Path) -> None:
+    """<prefix>.png and <prefix>.pdf with the caption under the plot."""
+    fig = FIGURES[entry["builder"]](measures, entry["experiment"], list(entry["measures"]))
+    fig.text(0.01, 0.005, caption, fontsize=7.5, ha="left", va="bottom", wrap=True)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    prefix.parent.mkdir(parents=True, exist_ok=True)
+    for suffix, metadata in (
+        (".png", {"Software": None}),
+        (".pdf", {"CreationDate": None, "Producer": None, "Creator": None}),
+    ):
+        tmp = prefix.with_name(f".{prefix.name}.tmp{suffix}")
+        fig.savefig(tmp, dpi=150, metadata=metadata)
+        tmp.replace(prefix.with_suffix(suffix))
+    plt.close(fig)
