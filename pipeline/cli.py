@@ -82,6 +82,8 @@ def _table(args: argparse.Namespace) -> None:
         raise InputError(f"table {args.id} is built from {dataset}: give --{dataset}")
     if dataset == "interviews":
         data = {"interviews": read_validated(Path(args.interviews), INTERVIEWS_SCHEMA)}
+    elif dataset == "characters":
+        data = {"characters": read_validated(Path(args.characters), HRC_CHARACTERS_SCHEMA)}
     else:
         data = {"measures": pd.read_csv(args.measures)}
     settings = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
@@ -187,6 +189,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.tables())}")
     p.add_argument("--measures", help="participant_measures.csv (tables of measures)")
     p.add_argument("--interviews", help="interviews.csv (tables of interview codes)")
+    p.add_argument("--characters", help="hrc_characters.csv (tables of per-character data)")
     p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
     p.add_argument("--alpha", type=float, default=0.05, help="JB significance level")
     p.add_argument("--config", help="the run's resolved config (for tables with a config_section)")

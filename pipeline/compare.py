@@ -57,6 +57,8 @@ def compare(
             verdict = "not-reported"
         elif np.isnan(recomputed):
             verdict = "not-recomputed"
+        elif getattr(r, "bound", "") == "<":  # printed as "p<0.0091"
+            verdict = "match" if recomputed <= reported_value else "differs"
         elif r.column == "jb_p" and r.printed in JB_CLAMPS:
             verdict = "match" if recomputed == reported_value else "differs"
         elif abs(difference) <= tolerance * (1 + 1e-9):

@@ -119,6 +119,14 @@ tables:
     experiment: exp2
     reported: "text_5.8.2"
     caption: "Preferred condition by the condition found more like a human partner (Section 5.8.2)."
+  - id: table_time_per_block_exp1
+    chapter: "5"
+    label: "Time per block, first and last character, Experiment 1"
+    builder: time_per_block
+    dataset: characters
+    experiment: exp1
+    reported: "text_5.9"
+    caption: "Mean time per block for the first and the last character per condition, with the one-way ANOVA of the two (Section 5.9)."
   - id: table_within_exp1
     chapter: "5"
     label: "Within-subject re-analysis, Experiment 1"

@@ -330,6 +330,45 @@ def within_subject(
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
+def time_per_block(
+    characters: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Section 5.9: time per block of the first and the last character of each session, per
+    condition, and the one-way ANOVA between them (the text's F = 7.16 and 1.37)."""
+    rows = characters[characters["experiment"] == experiment]
+    last = rows["character_order"].max()
+    per_block = rows.assign(value=rows["time_s"] / rows["blocks_total"])
+    out, records = [], []
+    for condition in HRC_CONDITIONS[experiment]:
+        mine = per_block[per_block["condition"] == condition]
+        first = mine[mine["character_order"] == 1]["value"].to_numpy()
+        final = mine[mine["character_order"] == last]["value"].to_numpy()
+        table = anova1({"first": first, "last": final})
+        key = f"time_per_block_{condition}"
+        records += [
+            (f"{key}/first", "mean", first.mean()),
+            (f"{key}/first", "sd", first.std(ddof=1)),
+            (f"{key}/last", "mean", final.mean()),
+            (f"{key}/last", "sd", final.std(ddof=1)),
+            (key, "F", table.f),
+            (key, "p", table.p),
+        ]
+        out.append(
+            {
+                "Condition": CONDITION_LABELS[experiment][condition],
+                "First character (s/block)": f"{first.mean():.3f} (STD={first.std(ddof=1):.3f})",
+                "Last character (s/block)": f"{final.mean():.3f} (STD={final.std(ddof=1):.3f})",
+                f"F(1, {table.df_error})": f"{table.f:.2f}",
+                "p": f"{table.p:.4g}",
+            }
+        )
+    notes = (
+        "Character time divided by its number of blocks; first and last character of each "
+        "session; one-way ANOVA of first vs last as independent groups, as the text does.",
+    )
+    return BuiltTable(pd.DataFrame(out), _long(records), notes)
+
+
 BAYES_COLUMNS = ("model_better", "negligible", "human_better")
 OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human"}
 
@@ -389,6 +428,7 @@ def bayes_rope(
 
 
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "time_per_block": time_per_block,
     "bayes_rope": bayes_rope,
     "within_subject": within_subject,
     "conflict_counts": conflict_counts,

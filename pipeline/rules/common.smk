@@ -44,9 +44,12 @@ TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "
 
 def table_data(wildcards):
     """The dataset a registry table is built from."""
-    if registry.entry(wildcards.table).get("dataset") == "interviews":
-        return INTERVIEWS
-    return "results/hrc/participant_measures.csv"
+    dataset = registry.entry(wildcards.table).get("dataset", "measures")
+    return {
+        "interviews": INTERVIEWS,
+        "characters": HRC_CHARACTERS,
+        "measures": "results/hrc/participant_measures.csv",
+    }[dataset]
 
 
 def table_dataset(wildcards):

@@ -20,9 +20,9 @@ def measures(cohort):
 
 
 @pytest.fixture(scope="module")
-def data(measures, targets):
+def data(measures, targets, cohort):
     interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=3)
-    return {"measures": measures, "interviews": interviews}
+    return {"measures": measures, "interviews": interviews, "characters": cohort[0]}
 
 
 def test_format_fixed_rounds_half_up_from_shortest_repr():
@@ -92,6 +92,7 @@ def test_verdicts():
         ],
         columns=["row", "column", "value"],
     )
+    reported["bound"] = ""
     out = compare(reported, "T", values, by_construction_rows={"m"}).set_index(["row", "column"])
     assert out.loc[("m", "mean"), "verdict"] == "match"  # on the rounding boundary
     assert out.loc[("m", "sd"), "verdict"] == "differs"
@@ -181,3 +182,13 @@ def test_figures_render_the_same_bytes_twice(measures, tmp_path):
         )
     assert outputs[0] == outputs[1]
     assert outputs[0][0][:8] == b"\x89PNG\r\n\x1a\n" and outputs[0][1][:5] == b"%PDF-"
+
+
+def test_time_per_block_reads_first_and_last_characters(cohort):
+    characters, _ = cohort
+    built = build(registry.entry("table_time_per_block_exp1"), {"characters": characters}, 0.05)
+    values = built.values.set_index(["row", "column"])["value"]
+    rows = characters[(characters.experiment == "exp1") & (characters.condition == "negotiation")]
+    first = rows[rows.character_order == 1]
+    expected = (first.time_s / first.blocks_total).mean()
+    assert values[("time_per_block_negotiation/first", "mean")] == pytest.approx(expected)
