@@ -27,4 +27,13 @@ bayes:
          animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1}
   lower_is_better: [completion_time, conflicts]
 
+# PyMC estimation beside the baycomp tables (same data, normalisation and ROPE as `bayes`).
+bayes_estimation:
+  draws: 300
+  tune: 300
+  chains: 2
+  target_accept: 0.9
+  hdi_prob: 0.95
+  normal_likelihood: [conflicts]   # tied count differences defeat a Student-t
+
 reported: data/reported/chapter5.csv

@@ -84,6 +84,16 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.11"
     caption: "Bayesian comparison of the model and human decision-maker for subjective measures."
+  - id: table_bayes_estimation_exp2
+    chapter: "5"
+    label: "Bayesian estimation of the differences, Experiment 2"
+    builder: bayes_estimation
+    config_section: [bayes, bayes_estimation]
+    seeded: true
+    experiment: exp2
+    measures: [robot_task_share, completion_time, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
+    reported: "none"
+    caption: "PyMC estimate of the model-minus-human difference per measure with its 95% HDI and the posterior shares below, inside and above the ROPE (beside Tables 5.10-5.11)."
   - id: table_5_12
     chapter: "5"
     builder: conflict_counts

@@ -22,6 +22,7 @@ from analysis import (
     jarque_bera,
     tukey_kramer,
 )
+from analysis.bayes_estimation import PairedDifferenceModel, SamplerSettings
 from analysis.bayesian import correlated_ttest
 from analysis.bayesian import normalise as normalise_pair
 from analysis.within_subject import holm, paired_comparison
@@ -427,7 +428,82 @@ def bayes_rope(
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
+def bayes_estimation(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    *,
+    x: str,
+    normalise: str,
+    rope: Mapping[str, float],
+    lower_is_better: list[str],
+    seed: int,
+    draws: int,
+    tune: int,
+    chains: int,
+    target_accept: float,
+    hdi_prob: float,
+    normal_likelihood: list[str] = (),
+    runs: int = 1,
+    divisor: Mapping[str, float] | None = None,
+) -> BuiltTable:
+    """PyMC estimate of the model-minus-other difference per measure, on the same
+    normalised data and ROPE as the baycomp table, with a 95% HDI (beside Tables 5.10-5.11)."""
+    settings = SamplerSettings(
+        draws=draws, tune=tune, chains=chains, target_accept=target_accept, hdi_prob=hdi_prob
+    )
+    conditions = HRC_CONDITIONS[experiment]
+    other = next(c for c in conditions if c != "negotiation")
+    models: dict[str, PairedDifferenceModel] = {}
+    rows, records = [], []
+    for k, measure in enumerate(items):
+        wide = paired_values(measures, experiment, measure)
+        model_values, other_values = normalise_pair(
+            wide["negotiation"].to_numpy(),
+            wide[other].to_numpy(),
+            normalise,
+            (divisor or {}).get(measure),
+        )
+        d = model_values - other_values  # model minus the other condition
+        likelihood = "normal" if measure in normal_likelihood else "student_t"
+        model = models.setdefault(likelihood, PairedDifferenceModel(d.size, likelihood))
+        fit = model.fit(d, rope[measure], seed + k, settings)
+        better = fit.p_below if measure in lower_is_better else fit.p_above
+        worse = fit.p_above if measure in lower_is_better else fit.p_below
+        records += [
+            (measure, "mean", fit.mean),
+            (measure, "model_better", better),
+            (measure, "negligible", fit.p_rope),
+            (measure, "other_better", worse),
+        ]
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Model - other (posterior mean)": f"{fit.mean:.4f}",
+                f"{hdi_prob:.0%} HDI": f"[{fit.hdi_low:.4f}, {fit.hdi_high:.4f}]",
+                "Model is better": f"{better:.3g}",
+                "Inside ROPE": f"{fit.p_rope:.4g}",
+                f"{OTHER_LABEL[experiment]} is better": f"{worse:.3g}",
+                "ROPE": f"{rope[measure]:g}",
+                "R-hat": f"{fit.r_hat:.3f}",
+                "ESS": f"{fit.ess_bulk:.0f}",
+            }
+        )
+    notes = (
+        "Student-t model of the paired differences (analysis/bayes_estimation.py), on data "
+        f"normalised: {normalise}; probabilities are shares of posterior draws of the mean "
+        "difference beyond or inside the ROPE.",
+        f"Sampler: {settings.describe()}; seeds {seed} to {seed + len(items) - 1}.",
+        "Normal instead of Student-t likelihood for: "
+        + (", ".join(normal_likelihood) or "none")
+        + " (differences of counts, mostly exact ties).",
+    )
+    return BuiltTable(pd.DataFrame(rows), _long(records), notes)
+
+
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "bayes_estimation": bayes_estimation,
     "time_per_block": time_per_block,
     "bayes_rope": bayes_rope,
     "within_subject": within_subject,
@@ -454,7 +530,10 @@ def build(
         raise ValueError(f"unknown experiment {experiment!r} in registry entry {entry['id']}")
     frame = data[entry.get("dataset", "measures")]
     options = dict(entry.get("options", {}))
-    if "config_section" in entry:
-        options |= (settings or {}).get(entry["config_section"], {})
+    sections = entry.get("config_section", [])
+    for section in [sections] if isinstance(sections, str) else sections:
+        options |= (settings or {}).get(section, {})
+    if entry.get("seeded"):
+        options["seed"] = (settings or {})["seed"]
     builder = BUILDERS[entry["builder"]]
     return builder(frame, experiment, list(entry.get("measures", [])), alpha, **options)

@@ -48,9 +48,9 @@ def test_dry_run_lists_every_table(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
-    assert counts["table"] == 35 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
+    assert counts["table"] == 36 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
     assert counts["synthetic_interviews"] == 1 and counts["report"] == 1
-    assert counts["manifest"] == 1 and counts["figure"] == 8 and counts["total"] == 52
+    assert counts["manifest"] == 1 and counts["figure"] == 8 and counts["total"] == 53
 
 
 def test_one_table_builds_only_what_it_needs(workdir):
@@ -120,4 +120,4 @@ def test_two_runs_give_identical_manifests(tmp_path):
     listed = [line.split("  ", 1)[1] for line in manifests[0].splitlines()]
     assert "reports/report.html" in listed and "reports/ledger.csv" in listed
     # per table .md .tex .csv and its comparison; per figure .png .pdf; ledger x2, report
-    assert len(listed) == 35 * 4 + 8 * 2 + 3
+    assert len(listed) == 36 * 4 + 8 * 2 + 3
