@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --quiet reason host
 
-.PHONY: reproduce test env lint dry-run ci-run jb-table bench clean
+.PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench clean
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -30,6 +30,16 @@ dry-run: $(STAMP)
 
 ci-run: $(STAMP)  ## a real run on the small test config
 	$(SNAKEMAKE) --configfile config/test.yaml
+
+check-reproducible: $(STAMP)  ## the test config twice from scratch: manifests must be identical
+	$(MAKE) --no-print-directory clean
+	$(SNAKEMAKE) --configfile config/test.yaml
+	cp reports/manifest.sha256 .manifest.first-run
+	$(MAKE) --no-print-directory clean
+	$(SNAKEMAKE) --configfile config/test.yaml
+	diff .manifest.first-run reports/manifest.sha256
+	@echo "two runs from scratch: identical manifests ($$(wc -l < reports/manifest.sha256) files)"
+	rm -f .manifest.first-run
 
 jb-table: $(STAMP)  ## regenerate analysis/data/jb_critical_values.csv (about 2 minutes)
 	$(BIN)/python scripts/make_jb_table.py

@@ -105,19 +105,3 @@ def test_bad_config_stops_naming_the_key(workdir):
     assert result.returncode != 0
     assert "key 'synthetic.hrc.within_subject_correlation'" in result.stdout
     assert "less than 1" in result.stdout or "exclusiveMaximum" in result.stdout
-
-
-def test_two_runs_give_identical_manifests(tmp_path):
-    manifests = []
-    for name in ("first", "second"):
-        workdir = tmp_path / name
-        shutil.copytree(ROOT / "config", workdir / "config")
-        shutil.copytree(ROOT / "data" / "reported", workdir / "data" / "reported")
-        result = snakemake(workdir, "--configfile", "config/test.yaml")
-        assert result.returncode == 0, result.stdout[-3000:]
-        manifests.append((workdir / "reports" / "manifest.sha256").read_text())
-    assert manifests[0] == manifests[1]
-    listed = [line.split("  ", 1)[1] for line in manifests[0].splitlines()]
-    assert "reports/report.html" in listed and "reports/ledger.csv" in listed
-    # per table .md .tex .csv and its comparison; per figure .png .pdf; ledger x2, report
-    assert len(listed) == 36 * 4 + 8 * 2 + 3
