@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.consistency import implied_correlation
+from pipeline.compare import JB_CLAMPS
 from pipeline.derived import DF_ERROR, EXP1, EXP1_SUBJECTIVE_ANOVA, EXP2, Check, checks
 from pipeline.precision import half_unit
 
@@ -82,7 +83,7 @@ def derived_rows(reported: pd.DataFrame) -> pd.DataFrame:
         central, low, high = result
         value, tol = known[check.target]
         r = meta.loc[check.target]
-        clamp = check.target[2] == "jb_p" and r.printed in ("0.5", "1.0000e-03")
+        clamp = check.target[2] == "jb_p" and r.printed in JB_CLAMPS
         if r.bound == "<":  # printed as "p<0.0091": consistent if the value can lie below
             agrees = low <= value
         elif clamp:
