@@ -26,7 +26,7 @@ from pipeline.hrc_schema import (
     read_validated,
 )
 from pipeline.io import sha256, write_csv, write_text
-from pipeline.render import caption_with_source, write_all
+from pipeline.render import caption_with_source, figure_title, write_all
 from pipeline.synthetic_hrc import simulate_hrc
 from pipeline.synthetic_interviews import simulate_interviews
 from pipeline.tables import build
@@ -101,12 +101,8 @@ def _figure(args: argparse.Namespace) -> None:
     from pipeline import figures  # matplotlib only where figures are drawn
 
     entry = registry.entry(args.id)
-    caption = f"{title_of_figure(args.id)}: {entry['caption']} Data: {args.data_label}."
+    caption = f"{figure_title(args.id)}: {entry['caption']} Data: {args.data_label}."
     figures.render(entry, pd.read_csv(args.measures), caption, Path(args.prefix))
-
-
-def title_of_figure(figure_id: str) -> str:
-    return "Figure " + figure_id.removeprefix("fig_").replace("_", ".")
 
 
 def _ledger(args: argparse.Namespace) -> None:

@@ -13,6 +13,11 @@ def title(table_id: str, label: str | None = None) -> str:
     return label or "Table " + table_id.removeprefix("table_").replace("_", ".")
 
 
+def figure_title(figure_id: str) -> str:
+    """'Figure 5.2' for fig_5_2."""
+    return "Figure " + figure_id.removeprefix("fig_").replace("_", ".")
+
+
 def markdown(table_id: str, caption: str, built: BuiltTable, label: str | None = None) -> str:
     lines = [
         f"**{title(table_id, label)}:** {caption}",

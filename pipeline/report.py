@@ -20,7 +20,7 @@ import yaml
 from pipeline import ledger as ledger_module
 from pipeline import registry
 from pipeline.io import sha256
-from pipeline.render import title
+from pipeline.render import figure_title, title
 
 PACKAGES = (
     "numpy",
@@ -67,14 +67,14 @@ def _html_table(frame: pd.DataFrame, caption: str | None = None) -> str:
 
 def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
     """A figure embedded as a base64 PNG, so the page stays one self-contained file."""
-    number = entry["id"].removeprefix("fig_").replace("_", ".")
+    name = figure_title(entry["id"])
     png = base64.b64encode((figures_dir / f"{entry['id']}.png").read_bytes()).decode()
     caption = html.escape(f"{entry['caption']} Data: {data_label}.")
     return {
         "id": entry["id"],
-        "title": f"Figure {number}",
-        "html": f'<figure><img src="data:image/png;base64,{png}" alt="Figure {number}" '
-        f'style="max-width:100%"><figcaption><strong>Figure {number}:</strong> {caption}'
+        "title": name,
+        "html": f'<figure><img src="data:image/png;base64,{png}" alt="{name}" '
+        f'style="max-width:100%"><figcaption><strong>{name}:</strong> {caption}'
         "</figcaption></figure>",
         "notes": [],
         "compared": None,
