@@ -9,7 +9,7 @@ behind Appendix A's ANOVA tables and the d of Tables 5.1 / 5.6 / 5.8.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import stats
@@ -29,8 +29,6 @@ class Check:
     method: str
     inputs: tuple[Key, ...]
     func: Callable[..., float]
-    exact_inputs: bool = False  # inputs are exact (e.g. counts), not rounded
-    constants: dict = field(default_factory=dict)
 
 
 EXP1 = ("negotiation", "no_negotiation")
@@ -168,6 +166,16 @@ def _effect_sizes() -> list[Check]:
     return checks
 
 
+def _p_of_printed_f(table: str, row: str) -> Check:
+    """The p printed beside an F in the running text, from that F and df (1, 78)."""
+    return Check(
+        (table, row, "p"),
+        "p from the text's F(1, 78)",
+        ((table, row, "F"),),
+        lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+    )
+
+
 def _text() -> list[Check]:
     checks = []
     for measure, table in (
@@ -190,14 +198,7 @@ def _text() -> list[Check]:
         "anthropomorphism",
         "perceived_intelligence",
     ):
-        checks.append(
-            Check(
-                ("text_5.8.1", measure, "p"),
-                "p from the text's F(1, 78)",
-                (("text_5.8.1", measure, "F"),),
-                lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
-            )
-        )
+        checks.append(_p_of_printed_f("text_5.8.1", measure))
     checks.append(
         Check(
             ("text_5.8.1", "anthropomorphism", "F"),
@@ -219,14 +220,7 @@ def _text() -> list[Check]:
                 lambda m1, m2, s1, s2: anova_from_summary((m1, m2), (s1, s2), (40, 40))["F"],
             )
         )
-        checks.append(
-            Check(
-                ("text_5.9", row, "p"),
-                "p from the text's F(1, 78)",
-                (("text_5.9", row, "F"),),
-                lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
-            )
-        )
+        checks.append(_p_of_printed_f("text_5.9", row))
     return checks
 
 
