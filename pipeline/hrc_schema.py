@@ -14,6 +14,7 @@ import pandera.pandas as pa
 
 from pipeline.constants import GODSPEED_ITEMS, GODSPEED_SCALE, HRC_CHARACTERS, blocks_of
 from pipeline.errors import InputError
+from pipeline.validation import validate
 
 EXPERIMENTS = ["exp1", "exp2", "car"]
 CONDITIONS = ["negotiation", "no_negotiation", "wizard", "model"]
@@ -140,50 +141,6 @@ _WIDE_CHECK_COLUMN = {
 }
 
 
-def _rows(index: pd.Series) -> str:
-    rows = sorted({int(i) for i in index.dropna()})
-    shown = ", ".join(str(r + 1) for r in rows[:10]) + (" ..." if len(rows) > 10 else "")
-    lines = ", ".join(str(r + 2) for r in rows[:10]) + (" ..." if len(rows) > 10 else "")
-    return f"rows {shown} (file lines {lines})"
-
-
-def _describe(path: Path, failures: pd.DataFrame, frame: pd.DataFrame) -> list[str]:
-    """One line per failed check, naming file, column, rows, expectation and bad values."""
-    messages = []
-    failures = failures.assign(check=failures["check"].astype(str))
-    wide = failures["check"].map(_wide_column)
-    failures = failures.assign(column=failures["column"].where(wide.isna(), wide))
-    for (column, check), group in failures.groupby(["column", "check"], dropna=False, sort=False):
-        if group["index"].isna().all():
-            continue  # a frame-wide check that could not run because a column failed to parse
-        rows = _rows(group["index"])
-        if "uniqueness" in check or check == "duplicates":
-            key = _schema_for(frame).unique
-            messages.append(f"{path}: columns {key}: duplicate keys at {rows}; expected each once")
-            continue
-        found = ", ".join(sorted({str(frame.at[i, column]) for i in group["index"].dropna()})[:5])
-        if check.startswith("coerce_dtype") or check.startswith("dtype"):
-            expected = check.split("(", 1)[-1].rstrip(")").strip("'")
-            messages.append(
-                f"{path}: column {column!r}: {rows}: expected {expected}, found {found}"
-            )
-        elif check == "not_nullable":
-            messages.append(f"{path}: column {column!r}: {rows}: empty values; expected a value")
-        else:
-            messages.append(f"{path}: column {column!r}: {rows}: expected {check}, found {found}")
-    return list(dict.fromkeys(messages))
-
-
-def _wide_column(check: str) -> str | None:
-    return next((c for k, c in _WIDE_CHECK_COLUMN.items() if check.startswith(k)), None)
-
-
-def _schema_for(frame: pd.DataFrame) -> pa.DataFrameSchema:
-    if "question" in frame.columns:
-        return INTERVIEWS_SCHEMA
-    return QUESTIONNAIRE_SCHEMA if "instrument" in frame.columns else HRC_CHARACTERS_SCHEMA
-
-
 def read_validated(path: Path, schema: pa.DataFrameSchema) -> pd.DataFrame:
     """Read a CSV and validate it; raise InputError listing every problem found."""
     path = Path(path)
@@ -193,17 +150,4 @@ def read_validated(path: Path, schema: pa.DataFrameSchema) -> pd.DataFrame:
         raise InputError(f"{path}: file not found") from err
     except pd.errors.EmptyDataError as err:
         raise InputError(f"{path}: file is empty; expected a header and rows") from err
-    expected = list(schema.columns)
-    missing = [c for c in expected if c not in frame.columns]
-    extra = [c for c in frame.columns if c not in expected]
-    if missing or extra:
-        raise InputError(
-            f"{path}: columns {frame.columns.tolist()}: missing {missing}, unexpected {extra}; "
-            f"expected exactly {expected}"
-        )
-    if frame.empty:
-        raise InputError(f"{path}: no data rows; expected at least one row of {expected}")
-    try:
-        return schema.validate(frame, lazy=True)
-    except pa.errors.SchemaErrors as err:
-        raise InputError("\n".join(_describe(path, err.failure_cases, frame))) from None
+    return validate(path, frame, schema, _WIDE_CHECK_COLUMN, file_lines=True)
