@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --quiet reason host
 
-.PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench clean
+.PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench bench-motion clean
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -47,6 +47,9 @@ jb-table: $(STAMP)  ## regenerate analysis/data/jb_critical_values.csv (about 2 
 bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA port (about 1 minute)
 	$(BIN)/python -m benchmarks.bench_field_steps
 
+bench-motion: $(STAMP)  ## time, memory and disk size of the full synthetic motion cohort
+	$(BIN)/python -m benchmarks.bench_motion_cohort
+
 clean:  ## remove generated outputs (not the environment)
-	rm -rf reports/tables reports/comparison reports/ledger.csv reports/ledger.md \
+	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/ledger.md \
 	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic

@@ -22,6 +22,7 @@ except InputError as err:
 
 include: "pipeline/rules/common.smk"
 include: "pipeline/rules/hrc.smk"
+include: "pipeline/rules/motion.smk"
 include: "pipeline/rules/tables.smk"
 
 
@@ -30,6 +31,7 @@ rule all:
     input:
         TABLE_OUTPUTS,
         FIGURE_OUTPUTS,
+        MOTION_OUTPUTS,
         "reports/ledger.md",
         "reports/report.html",
         "reports/manifest.sha256",

@@ -7,14 +7,25 @@ input:
   # hrc: {characters: data/raw/hrc_characters.csv, questionnaire: data/raw/questionnaire_items.csv}
   hrc: synthetic
   interviews: synthetic             # or data/raw/interviews.csv
+  # Motion logs of Chapter 4: 'synthetic', or one directory per experiment with
+  # samples/blocks/picks/participants.parquet (schemas in README, "Using real data").
+  motion: synthetic
 
 synthetic:
   hrc:
     n_participants: 40                 # per experiment, as in Section 5.5
     within_subject_correlation: 0.5    # an assumption: the thesis does not report it
     targets: config/synthetic_targets.yaml
+  motion:                              # the human-human experiments, Section 4.4
+    individuals_per_condition: 15
+    dyads_per_condition: 12
+    adherence: {distance: 0.9, colour_distance: 0.9, uninstructed: 0.85}   # assumptions
+    parallel_share: {distance: 0.5, colour: 0.25, colour_distance: 0.5, uninstructed: 0.5}
   interviews:
     agreement: 0.7                     # an assumption: the thesis does not cross Q2 with Q3
+
+motion:
+  downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
 
 analysis:
   alpha: 0.05                          # Jarque-Bera significance level (MATLAB default)

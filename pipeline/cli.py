@@ -13,9 +13,9 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from pipeline import cli_motion, ledger, registry, report
 from pipeline import compare as comparison
 from pipeline import config as config_module
-from pipeline import ledger, registry, report
 from pipeline.compare import ALL_ROWS
 from pipeline.errors import InputError
 from pipeline.hrc_measures import participant_measures
@@ -232,6 +232,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("check-config", help="validate a config file against the schema")
     p.add_argument("config")
     p.set_defaults(func=_check_config)
+    cli_motion.add_commands(sub)
     return top
 
 

@@ -93,6 +93,11 @@ FIGURES: Mapping[str, Callable[..., plt.Figure]] = {
 def render(entry: Mapping, measures: pd.DataFrame, caption: str, prefix: Path) -> None:
     """<prefix>.png and <prefix>.pdf with the caption under the plot."""
     fig = FIGURES[entry["builder"]](measures, entry["experiment"], list(entry["measures"]))
+    save(fig, caption, prefix)
+
+
+def save(fig: plt.Figure, caption: str, prefix: Path) -> None:
+    """Write fig with its caption as <prefix>.png and .pdf, without timestamps, atomically."""
     fig.text(0.01, 0.005, caption, fontsize=7.5, ha="left", va="bottom", wrap=True)
     fig.tight_layout(rect=(0, 0.08, 1, 1))
     prefix.parent.mkdir(parents=True, exist_ok=True)

@@ -9,6 +9,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from pipeline.motion_schema import write_parquet
+from pipeline.synthetic_motion import MotionSettings, simulate_motion
 from tests.conftest import ROOT
 
 
@@ -50,7 +52,10 @@ def test_dry_run_lists_every_table(workdir):
     counts = job_counts(result.stdout)
     assert counts["table"] == 36 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
     assert counts["synthetic_interviews"] == 1 and counts["report"] == 1
-    assert counts["manifest"] == 1 and counts["figure"] == 8 and counts["total"] == 53
+    assert counts["manifest"] == 1 and counts["figure"] == 8
+    assert counts["synthetic_motion"] == 2 and counts["motion_fit_input"] == 2
+    assert counts["motion_summary"] == 1 and counts["motion_figure"] == 4
+    assert counts["total"] == 62
 
 
 def test_one_table_builds_only_what_it_needs(workdir):
@@ -105,3 +110,30 @@ def test_bad_config_stops_naming_the_key(workdir):
     assert result.returncode != 0
     assert "key 'synthetic.hrc.within_subject_correlation'" in result.stdout
     assert "less than 1" in result.stdout or "exclusiveMaximum" in result.stdout
+
+
+def test_real_motion_logs_replace_the_synthetic_ones(workdir):
+    small = MotionSettings(individuals_per_condition=1, dyads_per_condition=1)
+    dirs = {}
+    for experiment in ("individual", "dyadic"):
+        tables = simulate_motion(experiment, 5, small)
+        if experiment == "dyadic":
+            tables["picks"].loc[3, "t_grasp"] = -1.0
+        dirs[experiment] = f"data/raw/motion/{experiment}"
+        for name in ("samples", "blocks", "picks", "participants"):
+            write_parquet(workdir / dirs[experiment] / f"{name}.parquet", tables[name])
+    config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+    config["input"]["motion"] = dirs
+    (workdir / "real.yaml").write_text(yaml.safe_dump(config))
+    good = snakemake(
+        workdir, "results/motion/individual/fit_input.parquet", "--configfile", "real.yaml"
+    )
+    assert good.returncode == 0, good.stdout
+    fit = pd.read_parquet(workdir / "results/motion/individual/fit_input.parquet")
+    assert {"next_block", "wrist_x"} <= set(fit.columns) and fit["next_block"].max() <= 7
+    bad = snakemake(workdir, "results/motion/dyadic/fit_input.parquet", "--configfile", "real.yaml")
+    assert bad.returncode != 0
+    errors = [ln for ln in bad.stdout.splitlines() if ln.startswith("error: ")]
+    assert len(errors) == 1 and "picks.parquet: column 't_grasp': rows 4:" in errors[0]
+    assert not (workdir / "results/motion/dyadic/fit_input.parquet").exists()
+    assert not (workdir / "data/raw/synthetic").exists()

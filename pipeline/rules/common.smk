@@ -59,3 +59,30 @@ def table_dataset(wildcards):
 wildcard_constraints:
     table="|".join(TABLES),
     figure="|".join(FIGURES),
+
+
+# Motion logs of Chapter 4: where they are and what the motion rules make.
+MOTION_TABLES = ["samples", "blocks", "picks", "participants"]
+MOTION_EXPERIMENTS = ["individual", "dyadic"]
+MOTION_CONDITIONS = ["distance", "colour", "colour_distance", "uninstructed"]
+SYNTHETIC_MOTION = config["input"]["motion"] == "synthetic"
+
+if SYNTHETIC_MOTION:
+    MOTION_DIRS = {e: f"data/raw/synthetic/motion/{e}" for e in MOTION_EXPERIMENTS}
+    MOTION_LABEL = f"synthetic motion cohort, seed {SEED}"
+else:
+    MOTION_DIRS = config["input"]["motion"]
+    MOTION_LABEL = " and ".join(f"{e} logs in {Path(d).name}" for e, d in MOTION_DIRS.items())
+
+
+def motion_logs(experiment):
+    return [f"{MOTION_DIRS[experiment]}/{t}.parquet" for t in MOTION_TABLES]
+
+
+ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
+MOTION_OUTPUTS = (
+    [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
+    + [f"reports/tables/table_motion_{t}.{x}" for t in ("cohort", "demographics")
+       for x in ("md", "tex", "csv")]
+    + [f"reports/figures/fig_motion_{c}.{x}" for c in MOTION_CONDITIONS for x in ("png", "pdf")]
+)

@@ -106,6 +106,8 @@ rule manifest:
     input:
         TABLE_OUTPUTS,
         FIGURE_OUTPUTS,
+        MOTION_OUTPUTS,
+        ALL_MOTION_LOGS if SYNTHETIC_MOTION else [],
         expand("reports/comparison/{table}.csv", table=TABLES),
         "reports/ledger.csv",
         "reports/ledger.md",
