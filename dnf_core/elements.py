@@ -127,10 +127,18 @@ class GaussStimulus:
                 f"{self.name}: positions end in {pos.shape[-1]} coordinates; field has {ndim}"
             )
         amp = self._value(self.amplitude, time)
-        sigma = np.broadcast_to(np.asarray(self.sigma, dtype=float), pos.shape)
-        pos = np.broadcast_to(pos, (*batch, *pos.shape[-2:]))
+        sigma = np.asarray(self.sigma, dtype=float)
+        # Render only over the batch axes the inputs vary along (stimuli shared by every
+        # parameter set are drawn once), then broadcast the result as a read-only view.
+        lead = np.broadcast_shapes(pos.shape[:-1], sigma.shape[:-1], amp.shape)
+        lead = (1,) * (3 - len(lead)) + lead
+        if lead[0] not in (1, batch[0]) or lead[1] not in (1, batch[1]):
+            raise ValueError(
+                f"{self.name}: inputs vary over batch axes {lead[:2]}; expected {batch} or 1"
+            )
+        pos = np.broadcast_to(pos, (*lead, ndim))
         sigma = np.broadcast_to(sigma, pos.shape)
-        amp = np.broadcast_to(amp, pos.shape[:-1])
+        amp = np.broadcast_to(amp, lead)
         profiles = [
             gauss_profile(pos[..., a], sigma[..., a], n, circular=self.circular)
             for a, n in enumerate(self.shape)
@@ -146,7 +154,7 @@ class GaussStimulus:
             out = np.matmul(np.swapaxes(profiles[0] * amp[..., None], -1, -2), profiles[1])
         else:
             raise ValueError("stimuli of 1 or 2 dimensions are supported")
-        return out.astype(dtype)
+        return np.broadcast_to(out.astype(dtype), (*batch, *self.shape))
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
         if callable(self.positions) or callable(self.amplitude):
