@@ -23,6 +23,7 @@ except InputError as err:
 include: "pipeline/rules/common.smk"
 include: "pipeline/rules/hrc.smk"
 include: "pipeline/rules/motion.smk"
+include: "pipeline/rules/chapter4.smk"
 include: "pipeline/rules/tables.smk"
 
 
@@ -32,6 +33,7 @@ rule all:
         TABLE_OUTPUTS,
         FIGURE_OUTPUTS,
         MOTION_OUTPUTS,
+        CHAPTER4_OUTPUTS,
         "reports/ledger.md",
         "reports/report.html",
         "reports/manifest.sha256",

@@ -24,6 +24,17 @@ synthetic:
 motion:
   downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
 
+# Chapter 4 model fits (Sections 4.5-4.8). "quick" is the default and CI's budget; "thesis"
+# is the thesis's GA (population 200, stop after 50 stall generations).
+chapter4:
+  profile: quick
+  profiles:
+    quick: {population: 16, max_generations: 4, stall_generations: 50}
+    thesis: {population: 200, max_generations: 1000, stall_generations: 50}
+  grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
+  train_share: 0.667                   # Section 4.6: two thirds of the participants train
+  substeps: 1                          # field steps per downsampled sample
+
 analysis:
   alpha: 0.05
 

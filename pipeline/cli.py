@@ -13,7 +13,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from pipeline import cli_motion, ledger, registry, report
+from pipeline import cli_chapter4, cli_motion, ledger, registry, report
 from pipeline import compare as comparison
 from pipeline import config as config_module
 from pipeline.compare import ALL_ROWS
@@ -233,6 +233,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("config")
     p.set_defaults(func=_check_config)
     cli_motion.add_commands(sub)
+    cli_chapter4.add_commands(sub)
     return top
 
 

@@ -86,3 +86,11 @@ MOTION_OUTPUTS = (
        for x in ("md", "tex", "csv")]
     + [f"reports/figures/fig_motion_{c}.{x}" for c in MOTION_CONDITIONS for x in ("png", "pdf")]
 )
+
+
+# Chapter 4 model fits and their tables.
+CHAPTER4_MODELS = ["distance", "colour_distance"]
+CHAPTER4_TABLES = [f"reports/tables/table_4_{n}.{x}" for n in (1, 2) for x in ("md", "tex", "csv")]
+CHAPTER4_OUTPUTS = CHAPTER4_TABLES + [
+    f"results/chapter4/{m}/{f}" for m in CHAPTER4_MODELS for f in ("fit.json", "replay.parquet")
+]

@@ -3,6 +3,7 @@
 wildcard_constraints:
     experiment="|".join(MOTION_EXPERIMENTS),
     condition="|".join(MOTION_CONDITIONS),
+    model="|".join(CHAPTER4_MODELS),
 
 
 if SYNTHETIC_MOTION:

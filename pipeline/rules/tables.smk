@@ -107,6 +107,7 @@ rule manifest:
         TABLE_OUTPUTS,
         FIGURE_OUTPUTS,
         MOTION_OUTPUTS,
+        CHAPTER4_OUTPUTS,
         ALL_MOTION_LOGS if SYNTHETIC_MOTION else [],
         expand("reports/comparison/{table}.csv", table=TABLES),
         "reports/ledger.csv",

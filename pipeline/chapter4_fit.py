@@ -1,0 +1,113 @@
+"""Fitting and scoring the policy models on the motion logs (Sections 4.6-4.8).
+
+- split: a seeded random 2/3 of the participants (dyads) train, the rest test;
+- fit: the GA of `dnf_core.genetic` over the nine field parameters within BOUNDS, the
+  whole population replayed in one batched call per chunk, chunks spread over threads;
+- score: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
+  says; beside it two baselines on the same samples: the on-table block nearest the wrist,
+  and the block most often grasped next in the training samples.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from dnf_core.genetic import GASettings, GAState, fit
+from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, error_rate, replay
+from pipeline.chapter4_scenes import TrialIndex
+
+# Search box of each parameter (field cells for widths, steps for tau). The thesis does not
+# give its bounds; these keep a 27 x 40 field able to form one peak per block.
+BOUNDS = {
+    "tau": (1.0, 20.0),
+    "h": (-10.0, -0.5),
+    "c_e": (0.0, 40.0),
+    "s_e": (0.5, 6.0),
+    "c_i": (0.0, 40.0),
+    "s_i": (1.0, 15.0),
+    "beta": (0.5, 10.0),
+    "c_gi": (-1.0, 0.0),
+    "s_w": (0.5, 10.0),
+}
+
+
+def split_groups(groups: list[str], seed: int, train_share: float) -> dict[str, str]:
+    """'train' or 'test' per group: a seeded random train_share of them train (Section 4.6)."""
+    order = np.random.default_rng(seed).permutation(sorted(groups))
+    n_train = int(round(train_share * len(order)))
+    return {g: ("train" if k < n_train else "test") for k, g in enumerate(order)}
+
+
+def as_params(vectors: np.ndarray) -> dict[str, np.ndarray]:
+    """(P, 9) GA genes -> the parameter dict of dnf_core.policies."""
+    return {name: vectors[:, k] for k, name in enumerate(PARAMETERS)}
+
+
+@dataclass(frozen=True)
+class FitSettings:
+    ga: GASettings
+    substeps: int = 1
+    workers: int = 2
+    stimuli: StimulusSettings = StimulusSettings()
+
+
+def fit_policy(
+    scenes: Scenes,
+    settings: FitSettings,
+    resume: GAState | None = None,
+    on_generation: Callable[[GAState], None] | None = None,
+) -> GAState:
+    """Minimise Eq 4.5's error over the training scenes."""
+
+    def objective(genes: np.ndarray) -> np.ndarray:
+        predictions = replay(as_params(genes), scenes, settings.substeps, settings.stimuli)
+        return error_rate(predictions, scenes)
+
+    bounds = np.array([BOUNDS[p] for p in PARAMETERS])
+    ga = dataclasses.replace(settings.ga, chunks=settings.workers)
+    with ThreadPoolExecutor(max_workers=settings.workers) as executor:
+        return fit(
+            objective, bounds, ga, executor=executor, resume=resume, on_generation=on_generation
+        )
+
+
+def nearest_block(scenes: Scenes) -> np.ndarray:
+    """Baseline: the on-table block nearest the wrist at each sample, (T, S)."""
+    distance = np.linalg.norm(scenes.wrist[:, :, None, :] - scenes.blocks[:, None, :, :], axis=-1)
+    distance = np.where(scenes.present, distance, np.inf)
+    best = distance.argmin(axis=-1) + 1
+    return np.where(scenes.present.any(axis=-1), best, NO_BLOCK)
+
+
+def most_frequent_block(train: Scenes) -> int:
+    """Baseline: the label most often seen in the training samples (blocks only)."""
+    labels = train.labels[train.valid & (train.labels != NO_BLOCK)]
+    return int(np.bincount(labels).argmax())
+
+
+def per_group_accuracy(predictions: np.ndarray, scenes: Scenes, index: TrialIndex) -> pd.Series:
+    """Eq 4.6-4.7 per participant or dyad, in % (samples pooled over its trials)."""
+    right = ((predictions == scenes.labels) & scenes.valid).sum(axis=1)
+    frame = index.frame.assign(right=right, n=scenes.valid.sum(axis=1))
+    totals = frame.groupby("group")[["right", "n"]].sum()
+    return 100 * totals["right"] / totals["n"]
+
+
+def replay_frame(
+    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, split: dict[str, str]
+) -> pd.DataFrame:
+    """Per valid sample: group, trial, agent, sample, split, prediction, label."""
+    t, s = np.nonzero(scenes.valid)
+    rows = index.frame.iloc[t].reset_index(drop=True)
+    return rows.assign(
+        sample=s,
+        split=rows["group"].map(split),
+        prediction=predictions[t, s].astype(np.int64),
+        label=scenes.labels[t, s],
+    )

@@ -1,0 +1,93 @@
+"""From validated motion logs to the arrays the DNF core replays (Sections 4.5-4.7).
+
+The table frame (metres) is mapped onto a grid of cells over the table top; each trial
+becomes one row of a `dnf_core.policies.Scenes` batch, padded to the longest trial:
+block cells, which blocks are on the table (for the integrator: on the colour shortlist)
+at each sample, the wrist cell, and the label (the block the agent grasps next).
+Tracking dropouts are bridged by holding the last tracked wrist position.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from dnf_core.policies import Scenes
+from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Cells over the table top: rows along y, columns along x, about cell_m metres each
+    (the counts are rounded so that the cells tile the table exactly)."""
+
+    cell_m: float
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (
+            int(round(TABLE_SIZE_M[1] / self.cell_m)),
+            int(round(TABLE_SIZE_M[0] / self.cell_m)),
+        )
+
+    def cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(..., 2) fractional (row, column) of table points; cell centres are whole."""
+        rows, cols = self.shape
+        row = (np.asarray(y) / TABLE_SIZE_M[1] + 0.5) * rows - 0.5
+        col = (np.asarray(x) / TABLE_SIZE_M[0] + 0.5) * cols - 0.5
+        return np.stack([row, col], axis=-1)
+
+
+def colour_shortlist(on_table: np.ndarray) -> np.ndarray:
+    """The Colour policy's output (Section 4.5.2): of the blocks on the table, those of the
+    first colour in the order that still has any. on_table (..., K) -> (..., K)."""
+    colour_of = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
+    rank = np.where(on_table, colour_of, len(COLOUR_ORDER))
+    return on_table & (colour_of == rank.min(axis=-1, keepdims=True))
+
+
+@dataclass(frozen=True)
+class TrialIndex:
+    """Which group, trial and agent each row of a Scenes batch is."""
+
+    frame: pd.DataFrame  # columns group, trial, agent
+
+
+def build_scenes(
+    samples: pd.DataFrame,
+    blocks: pd.DataFrame,
+    picks: pd.DataFrame,
+    grid: Grid,
+    shortlist: bool = False,
+) -> tuple[Scenes, TrialIndex]:
+    """One Scenes row per (group, trial, agent) of labelled samples (column next_block)."""
+    keys = samples.groupby(["group", "trial", "agent"], sort=False).indices
+    n_samples = max(len(v) for v in keys.values())
+    n_trials, n_blocks = len(keys), len(BLOCK_IDS)
+    block_cells = np.zeros((n_trials, n_blocks, 2))
+    present = np.zeros((n_trials, n_samples, n_blocks), dtype=bool)
+    wrist = np.zeros((n_trials, n_samples, 2))
+    valid = np.zeros((n_trials, n_samples), dtype=bool)
+    labels = np.zeros((n_trials, n_samples), dtype=np.int64)
+    layout = {k: g.set_index("block_id") for k, g in blocks.groupby(["group", "trial"])}
+    grasped = picks.set_index(["group", "trial", "block_id"])["t_grasp"]
+    t_all = samples["t"].to_numpy()
+    xy_all = samples[["wrist_x", "wrist_y"]].to_numpy()
+    label_all = samples["next_block"].to_numpy()
+    index = []
+    for row, ((group, trial, agent), rows) in enumerate(keys.items()):
+        lay = layout[(group, trial)].loc[list(BLOCK_IDS)]
+        block_cells[row] = grid.cells(lay["x"].to_numpy(), lay["y"].to_numpy())
+        t_grasp = np.array([grasped.get((group, trial, b), np.inf) for b in BLOCK_IDS])
+        xy = pd.DataFrame(xy_all[rows]).ffill().bfill().fillna(0.0).to_numpy()
+        m = len(rows)
+        on_table = t_all[rows][:, None] < t_grasp[None, :]
+        present[row, :m] = colour_shortlist(on_table) if shortlist else on_table
+        wrist[row, :m] = grid.cells(xy[:, 0], xy[:, 1])
+        valid[row, :m] = True
+        labels[row, :m] = label_all[rows]
+        index.append((group, trial, agent))
+    scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels)
+    return scenes, TrialIndex(pd.DataFrame(index, columns=["group", "trial", "agent"]))

@@ -1,0 +1,95 @@
+"""From logs to replay arrays, the split, and the baselines of Table 4.1."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dnf_core.policies import NO_BLOCK
+from pipeline.chapter4_fit import (
+    most_frequent_block,
+    nearest_block,
+    per_group_accuracy,
+    split_groups,
+)
+from pipeline.chapter4_scenes import Grid, build_scenes, colour_shortlist
+from pipeline.motion_derive import downsample, next_block_labels
+from pipeline.synthetic_motion import MotionSettings, simulate_motion
+from pipeline.task_geometry import TABLE_SIZE_M
+
+
+@pytest.fixture(scope="module")
+def individual():
+    logs = simulate_motion("individual", 8, MotionSettings(individuals_per_condition=3))
+    samples = downsample(logs["samples"], logs["picks"], 15)
+    samples["next_block"] = next_block_labels(samples, logs["picks"])
+    return logs, samples
+
+
+def test_grid_maps_the_table_corners_to_the_outer_cells():
+    grid = Grid(0.03)
+    assert grid.shape == (27, 40)
+    half_x, half_y = TABLE_SIZE_M[0] / 2, TABLE_SIZE_M[1] / 2
+    cell_y, cell_x = 2 * half_y / 27, 2 * half_x / 40
+    corners = grid.cells(
+        np.array([-half_x + cell_x / 2, half_x - cell_x / 2]),
+        np.array([-half_y + cell_y / 2, half_y - cell_y / 2]),
+    )
+    assert np.allclose(corners, [[0, 0], [26, 39]])
+
+
+def test_colour_shortlist_keeps_the_first_colour_left():
+    # blocks 1-2 blue, 3 black, 4-5 red, 6-7 green
+    on_table = np.array(
+        [
+            [True, False, True, True, True, True, True],
+            [False, False, False, True, False, True, True],
+        ]
+    )
+    assert colour_shortlist(on_table).tolist() == [
+        [True, False, False, False, False, False, False],
+        [False, False, False, True, False, False, False],
+    ]
+
+
+def test_scenes_carry_the_labels_and_the_blocks_on_the_table(individual):
+    logs, samples = individual
+    scenes, index = build_scenes(samples, logs["blocks"], logs["picks"], Grid(0.03))
+    assert scenes.n_trials == samples.groupby(["group", "trial", "agent"]).ngroups
+    assert scenes.valid.sum() == len(samples)
+    row = 0
+    group, trial, _ = index.frame.iloc[row]
+    picks = logs["picks"].query("group == @group and trial == @trial").sort_values("t_grasp")
+    labels = scenes.labels[row][scenes.valid[row]]
+    seen = [v for k, v in enumerate(labels) if k == 0 or v != labels[k - 1]]
+    assert seen == [*picks["block_id"], NO_BLOCK]
+    # a picked block leaves the table from its grasp on
+    first = picks["block_id"].iloc[0] - 1
+    assert (
+        scenes.present[row, 0, first]
+        and not scenes.present[row, scenes.valid[row].sum() - 1, first]
+    )
+    assert np.isfinite(scenes.wrist[scenes.valid]).all()
+
+
+def test_split_is_two_thirds_seeded_and_by_group():
+    groups = [f"I{k:02d}" for k in range(15)]
+    split = split_groups(groups, 1, 0.667)
+    assert sum(v == "train" for v in split.values()) == 10
+    assert split == split_groups(list(reversed(groups)), 1, 0.667)
+    assert split != split_groups(groups, 2, 0.667)
+
+
+def test_baselines_on_a_known_scene(individual):
+    logs, samples = individual
+    scenes, index = build_scenes(samples, logs["blocks"], logs["picks"], Grid(0.03))
+    nearest = nearest_block(scenes)
+    t, s = 0, 0
+    on = np.flatnonzero(scenes.present[t, s])
+    d = np.linalg.norm(scenes.blocks[t, on] - scenes.wrist[t, s], axis=1)
+    assert nearest[t, s] == on[d.argmin()] + 1
+    frequent = most_frequent_block(scenes)
+    counts = np.bincount(scenes.labels[scenes.valid & (scenes.labels > 0)])
+    assert counts[frequent] == counts.max()
+    accuracy = per_group_accuracy(scenes.labels.copy(), scenes, index)
+    assert np.allclose(accuracy, 100.0)
+    assert isinstance(accuracy, pd.Series) and len(accuracy) == index.frame["group"].nunique()
