@@ -10,6 +10,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -17,9 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+from threadpoolctl import threadpool_limits
 
 from dnf_core.genetic import GASettings, GAState, fit
-from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, error_rate, replay
+from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, replay_error
 from pipeline.chapter4_scenes import TrialIndex
 
 # Search box of each parameter (field cells for widths, steps for tau). The thesis does not
@@ -54,6 +56,8 @@ class FitSettings:
     ga: GASettings
     substeps: int = 1
     workers: int = 2
+    negotiation: bool = False
+    buckets: int = 4  # trials replayed in groups of similar length
     stimuli: StimulusSettings = StimulusSettings()
 
 
@@ -66,12 +70,21 @@ def fit_policy(
     """Minimise Eq 4.5's error over the training scenes."""
 
     def objective(genes: np.ndarray) -> np.ndarray:
-        predictions = replay(as_params(genes), scenes, settings.substeps, settings.stimuli)
-        return error_rate(predictions, scenes)
+        return replay_error(
+            as_params(genes),
+            scenes,
+            settings.buckets,
+            substeps=settings.substeps,
+            stimuli=settings.stimuli,
+            negotiation=settings.negotiation,
+        )
 
     bounds = np.array([BOUNDS[p] for p in PARAMETERS])
     ga = dataclasses.replace(settings.ga, chunks=settings.workers)
-    with ThreadPoolExecutor(max_workers=settings.workers) as executor:
+    # One BLAS thread per worker (set once for the process: the limit is global): threads on
+    # top of a multi-threaded BLAS oversubscribe the cores (benchmarks/bench_policy_fit.py).
+    blas = threadpool_limits(1) if settings.workers > 1 else contextlib.nullcontext()
+    with blas, ThreadPoolExecutor(max_workers=settings.workers) as executor:
         return fit(
             objective, bounds, ga, executor=executor, resume=resume, on_generation=on_generation
         )
@@ -91,12 +104,35 @@ def most_frequent_block(train: Scenes) -> int:
     return int(np.bincount(labels).argmax())
 
 
-def per_group_accuracy(predictions: np.ndarray, scenes: Scenes, index: TrialIndex) -> pd.Series:
-    """Eq 4.6-4.7 per participant or dyad, in % (samples pooled over its trials)."""
+def per_group_accuracy(
+    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, by: tuple[str, ...] = ("group",)
+) -> pd.Series:
+    """Eq 4.6-4.7 per participant or dyad (or, by group and agent, per dyad member), in %
+    (samples pooled over its trials)."""
     right = ((predictions == scenes.labels) & scenes.valid).sum(axis=1)
     frame = index.frame.assign(right=right, n=scenes.valid.sum(axis=1))
-    totals = frame.groupby("group")[["right", "n"]].sum()
+    totals = frame.groupby(list(by))[["right", "n"]].sum()
     return 100 * totals["right"] / totals["n"]
+
+
+def accuracy_summary(
+    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, split: dict[str, str]
+) -> dict[str, dict]:
+    """Per set (train, test, all): mean accuracy over groups and, as the captions of
+    Tables 4.1 and 4.3 say, the SD over participants (dyad members for dyads)."""
+    groups = per_group_accuracy(predictions, scenes, index)
+    people = per_group_accuracy(predictions, scenes, index, ("group", "agent"))
+    person_set = people.index.get_level_values("group").map(split)
+    out = {}
+    for part in ("train", "test", "all"):
+        g = groups if part == "all" else groups[groups.index.map(split) == part]
+        p = people if part == "all" else people[person_set == part]
+        out[part] = {
+            "mean": float(g.mean()),
+            "sd": float(p.std(ddof=1)) if p.size > 1 else None,
+            "n": int(g.size),
+        }
+    return out
 
 
 def replay_frame(

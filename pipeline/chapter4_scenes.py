@@ -61,14 +61,17 @@ def build_scenes(
     picks: pd.DataFrame,
     grid: Grid,
     shortlist: bool = False,
+    with_partner: bool = False,
 ) -> tuple[Scenes, TrialIndex]:
-    """One Scenes row per (group, trial, agent) of labelled samples (column next_block)."""
+    """One Scenes row per (group, trial, agent) of labelled samples (column next_block);
+    with_partner adds the other agent's wrist at the same times (dyads, negotiation layer)."""
     keys = samples.groupby(["group", "trial", "agent"], sort=False).indices
     n_samples = max(len(v) for v in keys.values())
     n_trials, n_blocks = len(keys), len(BLOCK_IDS)
     block_cells = np.zeros((n_trials, n_blocks, 2))
     present = np.zeros((n_trials, n_samples, n_blocks), dtype=bool)
     wrist = np.zeros((n_trials, n_samples, 2))
+    partner = np.zeros((n_trials, n_samples, 2)) if with_partner else None
     valid = np.zeros((n_trials, n_samples), dtype=bool)
     labels = np.zeros((n_trials, n_samples), dtype=np.int64)
     layout = {k: g.set_index("block_id") for k, g in blocks.groupby(["group", "trial"])}
@@ -86,8 +89,13 @@ def build_scenes(
         on_table = t_all[rows][:, None] < t_grasp[None, :]
         present[row, :m] = colour_shortlist(on_table) if shortlist else on_table
         wrist[row, :m] = grid.cells(xy[:, 0], xy[:, 1])
+        if with_partner:
+            other = keys[(group, trial, "p2" if agent == "p1" else "p1")]
+            theirs = pd.DataFrame(xy_all[other]).ffill().bfill().fillna(0.0).to_numpy()
+            at = [np.interp(t_all[rows], t_all[other], theirs[:, k]) for k in (0, 1)]
+            partner[row, :m] = grid.cells(at[0], at[1])
         valid[row, :m] = True
         labels[row, :m] = label_all[rows]
         index.append((group, trial, agent))
-    scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels)
+    scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels, partner)
     return scenes, TrialIndex(pd.DataFrame(index, columns=["group", "trial", "agent"]))

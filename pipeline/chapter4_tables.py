@@ -1,8 +1,9 @@
-"""Tables 4.1 and 4.2 from the fit results, in the thesis's layout.
+"""Tables 4.1-4.3 and the Section 4.9 correlations from the fit results.
 
 Table 4.1 puts the thesis's printed accuracies beside ours and two baselines scored on
-the same participants; Table 4.2 lists the fitted field parameters (its body is not in the
-thesis text, so there is nothing to set beside them).
+the same participants; Tables 4.2 and 4.3 have no body in the thesis text, so there is
+nothing to set beside them but the text's own remarks (the 26% gain for Colour); the
+Section 4.9 correlations stand beside the printed ones.
 """
 
 from __future__ import annotations
@@ -10,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import pandas as pd
+from scipy import stats
 
 from dnf_core.policies import PARAMETERS
 from pipeline.tables import BuiltTable
@@ -61,6 +63,12 @@ def table_4_1(fits: Mapping[str, dict]) -> BuiltTable:
         )
         + ". Colour and Distance is the policy integrator fed the colour policy's shortlist.",
     )
+    if "uninstructed" in fits.get("distance", {}):
+        acc = fits["distance"]["uninstructed"]
+        notes += (
+            f"Uninstructed condition scored with the Distance model (all {acc['n']} participants, "
+            f"no training): {acc['mean']:.2f}% (SD {acc['sd']:.2f}); the thesis reports 87.78%.",
+        )
     return BuiltTable(
         pd.DataFrame(rows), pd.DataFrame(values, columns=["row", "column", "value"]), notes
     )
@@ -68,9 +76,131 @@ def table_4_1(fits: Mapping[str, dict]) -> BuiltTable:
 
 def table_4_2(fits: Mapping[str, dict]) -> BuiltTable:
     """One row per model: the nine fitted parameters (widths in field cells, tau in steps)."""
+    labels = {**MODEL_LABELS} | {
+        f"negotiation_{c}": f"Negotiation layer, {label}" for c, label in CONDITION_LABELS.items()
+    }
     rows = [
-        {"Model": MODEL_LABELS[m], **{p: f"{fits[m]['parameters'][p]:.3f}" for p in PARAMETERS}}
-        for m in MODEL_LABELS
+        {"Model": label, **{p: f"{fits[m]['parameters'][p]:.3f}" for p in PARAMETERS}}
+        for m, label in labels.items()
         if m in fits
     ]
     return BuiltTable(pd.DataFrame(rows), pd.DataFrame(columns=["row", "column", "value"]))
+
+
+# Dyadic conditions with a negotiation layer, and the individual model each builds on: the
+# colour conditions use the integrator (the colour shortlist, distance among it).
+NEGOTIATION_CONDITIONS = {
+    "distance": "distance",
+    "colour": "colour_distance",
+    "colour_distance": "colour_distance",
+}
+CONDITION_LABELS = {
+    "distance": "Distance",
+    "colour": "Colour",
+    "colour_distance": "Colour and Distance",
+}
+# Section 4.9 as printed ("-0.0.39" read as -0.039).
+THESIS_CORRELATIONS = {
+    "opposite handedness": -0.039,
+    "opposite gender": -0.2001,
+    "height difference >= 5 cm": 0.0426,
+    "height difference >= 10 cm": -0.1376,
+    "height difference >= 15 cm": -0.1204,
+    "height difference >= 20 cm": 0.1651,
+    "age difference >= 5 years": 0.1736,
+    "age difference >= 10 years": 0.21396,
+    "age difference >= 15 years": 0.1534,
+    "age difference >= 20 years": 0.1076,
+    "age difference >= 25 years": 0.0023,
+}
+
+
+def _cell(acc: dict) -> tuple[str, str]:
+    return f"{acc['mean']:.2f}%", "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
+
+
+def table_4_3(negotiation: Mapping[str, dict], individual: Mapping[str, dict]) -> BuiltTable:
+    """Rows: with the layer (train, test), without it (all dyads), the nearest-block baseline;
+    a column pair per dyadic condition. The thesis's body is not in its text."""
+    conditions = [c for c in NEGOTIATION_CONDITIONS if f"negotiation_{c}" in negotiation]
+    layout = (
+        ("With Negotiation Layer", "Training set", "with", "train"),
+        ("With Negotiation Layer", "Test set", "with", "test"),
+        ("Without Negotiation Layer", "All data", "without", "all"),
+        ("Baseline: block nearest the wrist", "All data", "nearest_block", "all"),
+    )
+    rows, values = [], []
+    for system, part_label, source, part in layout:
+        row = {"System": system, "Set": part_label}
+        for c in conditions:
+            acc = negotiation[f"negotiation_{c}"]["accuracy"][source][part]
+            mean, sd = _cell(acc)
+            row |= {CONDITION_LABELS[c]: mean, f"{CONDITION_LABELS[c]} STD": sd}
+            values.append((f"{source}/{part}", c, acc["mean"]))
+        rows.append(row)
+    gain = {
+        c: negotiation[f"negotiation_{c}"]["accuracy"]["with"]["test"]["mean"]
+        - negotiation[f"negotiation_{c}"]["accuracy"]["without"]["all"]["mean"]
+        for c in conditions
+    }
+    notes = (
+        "Gain of the layer (test set with it minus all data without it), percentage points: "
+        + ", ".join(f"{CONDITION_LABELS[c]} {g:+.2f}" for c, g in gain.items())
+        + ". The thesis reports its largest gain, 26%, for the Colour condition.",
+        "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
+        "for the colour conditions) applied to each agent, no training on dyadic data.",
+    )
+    return BuiltTable(
+        pd.DataFrame(rows), pd.DataFrame(values, columns=["row", "column", "value"]), notes
+    )
+
+
+def dyad_differences(participants: pd.DataFrame) -> pd.DataFrame:
+    """Per dyad, the binary demographic differences of Section 4.9."""
+    hand = participants["handedness"].replace({"dual": "right"})  # the dual-handed used the right
+    people = participants.assign(handedness=hand).sort_values(["group", "role"])
+    pairs = people.groupby("group").agg(
+        gender=("gender", "nunique"),
+        hand=("handedness", "nunique"),
+        height=("height_cm", lambda h: h.max() - h.min()),
+        age=("age", lambda a: a.max() - a.min()),
+    )
+    out = pd.DataFrame(index=pairs.index)
+    out["opposite handedness"] = pairs["hand"] > 1
+    out["opposite gender"] = pairs["gender"] > 1
+    for cm in (5, 10, 15, 20):
+        out[f"height difference >= {cm} cm"] = pairs["height"] >= cm
+    for years in (5, 10, 15, 20, 25):
+        out[f"age difference >= {years} years"] = pairs["age"] >= years
+    return out
+
+
+def demographics_correlations(
+    negotiation: Mapping[str, dict], participants: pd.DataFrame
+) -> BuiltTable:
+    """Pearson (point-biserial) correlation of dyad accuracy with each difference (Section 4.9)."""
+    accuracy = pd.Series({g: a for fit in negotiation.values() for g, a in fit["per_dyad"].items()})
+    differences = dyad_differences(participants).loc[accuracy.index]
+    rows, values = [], []
+    for measure, flags in differences.items():
+        if flags.nunique() < 2:
+            r, p = float("nan"), float("nan")
+        else:
+            r, p = stats.pearsonr(flags.astype(float), accuracy.to_numpy())
+        rows.append(
+            {
+                "Difference": measure,
+                "Dyads with it": f"{int(flags.sum())}/{len(flags)}",
+                "r": f"{r:.4f}",
+                "p": f"{p:.3f}",
+                "Thesis r": f"{THESIS_CORRELATIONS[measure]:g}",
+            }
+        )
+        values.append((measure, "r", r))
+    notes = (
+        f"{len(accuracy)} dyads of the {len(negotiation)} conditions with a negotiation layer, "
+        "all of their trials (train and test).",
+    )
+    return BuiltTable(
+        pd.DataFrame(rows), pd.DataFrame(values, columns=["row", "column", "value"]), notes
+    )

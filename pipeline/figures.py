@@ -99,7 +99,11 @@ def render(entry: Mapping, measures: pd.DataFrame, caption: str, prefix: Path) -
 def save(fig: plt.Figure, caption: str, prefix: Path) -> None:
     """Write fig with its caption as <prefix>.png and .pdf, without timestamps, atomically."""
     fig.text(0.01, 0.005, caption, fontsize=7.5, ha="left", va="bottom", wrap=True)
-    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    engine = fig.get_layout_engine()
+    if engine is None:
+        fig.tight_layout(rect=(0, 0.08, 1, 1))
+    else:  # a constrained layout (figures with colour bars) leaves room for the caption too
+        engine.set(rect=(0, 0.08, 1, 0.9))
     prefix.parent.mkdir(parents=True, exist_ok=True)
     for suffix, metadata in (
         (".png", {"Software": None}),

@@ -55,7 +55,9 @@ def test_dry_run_lists_every_table(workdir):
     assert counts["manifest"] == 1 and counts["figure"] == 8
     assert counts["synthetic_motion"] == 2 and counts["motion_fit_input"] == 2
     assert counts["motion_summary"] == 1 and counts["motion_figure"] == 4
-    assert counts["total"] == 62
+    assert counts["fit_policy"] == 2 and counts["fit_negotiation"] == 3
+    assert counts["chapter4_tables"] == 1 and counts["chapter4_figures"] == 1
+    assert counts["total"] == 68
 
 
 def test_one_table_builds_only_what_it_needs(workdir):

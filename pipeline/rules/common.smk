@@ -88,9 +88,22 @@ MOTION_OUTPUTS = (
 )
 
 
-# Chapter 4 model fits and their tables.
+# Chapter 4 model fits and their tables: individual models, then the negotiation layer per
+# dyadic condition on top of the individual model it extends.
 CHAPTER4_MODELS = ["distance", "colour_distance"]
-CHAPTER4_TABLES = [f"reports/tables/table_4_{n}.{x}" for n in (1, 2) for x in ("md", "tex", "csv")]
-CHAPTER4_OUTPUTS = CHAPTER4_TABLES + [
-    f"results/chapter4/{m}/{f}" for m in CHAPTER4_MODELS for f in ("fit.json", "replay.parquet")
+NEGOTIATION_MODEL = {"distance": "distance", "colour": "colour_distance",
+                     "colour_distance": "colour_distance"}
+CHAPTER4_TABLES = [
+    f"reports/tables/{t}.{x}"
+    for t in ("table_4_1", "table_4_2", "table_4_3", "table_4_9_correlations")
+    for x in ("md", "tex", "csv")
+]
+CHAPTER4_FIGURES = [
+    f"reports/figures/{f}.{x}" for f in ("fig_3_4", "fig_4_3", "fig_4_4", "fig_4_5")
+    for x in ("png", "pdf")
+] + ["reports/figures/anim_trial_distance.gif"]
+CHAPTER4_OUTPUTS = CHAPTER4_TABLES + CHAPTER4_FIGURES + [
+    f"results/chapter4/{m}/{f}"
+    for m in CHAPTER4_MODELS + [f"negotiation_{c}" for c in NEGOTIATION_MODEL]
+    for f in ("fit.json", "replay.parquet")
 ]

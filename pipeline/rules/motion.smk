@@ -4,6 +4,7 @@ wildcard_constraints:
     experiment="|".join(MOTION_EXPERIMENTS),
     condition="|".join(MOTION_CONDITIONS),
     model="|".join(CHAPTER4_MODELS),
+    dyadic_condition="|".join(NEGOTIATION_MODEL),
 
 
 if SYNTHETIC_MOTION:

@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from dnf_core.policies import NO_BLOCK, Scenes, accuracy_per_trial, error_rate, replay
+from dnf_core.policies import (
+    NO_BLOCK,
+    Scenes,
+    accuracy_per_trial,
+    error_rate,
+    replay,
+    replay_error,
+)
 
 SHAPE = (20, 30)
 # A field that forms one peak where block and wrist stimuli add up, and none at a lone block.
@@ -76,3 +83,66 @@ def test_parameter_sets_are_independent():
     predictions = replay(flat, scene((14, 23)))
     assert (predictions[0] == replay(SELECTIVE, scene((14, 23)))[0]).all()
     assert (predictions[1] == NO_BLOCK).all()
+
+
+def reach(start, goal, samples, arrive):
+    """Wrist cells moving from start to goal in `arrive` samples, then resting there."""
+    s = np.clip(np.arange(samples) / arrive, 0, 1)[:, None]
+    return np.asarray(start, float) + s * (np.asarray(goal, float) - np.asarray(start, float))
+
+
+def dyad(own, partner, samples=40):
+    blocks = np.array([[[10, 5], [10, 15], [10, 25]]], float)
+    return Scenes(
+        SHAPE,
+        blocks,
+        np.ones((1, samples, 3), bool),
+        own[None],
+        np.ones((1, samples), bool),
+        np.full((1, samples), 3),
+        partner[None],
+    )
+
+
+# The same field with a stronger inhibition, so a partner's peak can hold the own field down.
+NEGOTIATING = {**SELECTIVE, "c_i": [20.0], "c_gi": [-0.1]}
+
+
+def test_negotiation_inhibits_the_slower_agent_reaching_for_the_same_block():
+    goal = (10, 25)
+    slow = reach((19, 20), goal, 40, 38)
+    fast = reach((0, 28), goal, 40, 12)
+    own_slow = replay(NEGOTIATING, dyad(slow, fast), negotiation=True)[0, 0]
+    own_fast = replay(NEGOTIATING, dyad(fast, slow), negotiation=True)[0, 0]
+    alone = replay(NEGOTIATING, dyad(slow, fast))[0, 0]
+    approach = slice(26, 36)  # the slow agent is near, the fast one already there
+    assert (alone[approach] == 3).all()  # without the layer the slow agent goes for it too
+    assert (own_slow[approach] == NO_BLOCK).all()  # with it, it is held back
+    assert (own_fast[15:] == 3).all()  # while the faster agent keeps its decision
+
+
+def test_negotiation_leaves_an_agent_alone_when_the_partner_is_elsewhere():
+    own = reach((19, 20), (10, 25), 40, 20)
+    partner = reach((0, 2), (10, 5), 40, 20)  # going for block 1
+    assert replay(NEGOTIATING, dyad(own, partner), negotiation=True)[0, 0, -1] == 3
+
+
+def test_negotiation_needs_the_partner():
+    with pytest.raises(ValueError, match="partner_wrist"):
+        replay(SELECTIVE, scene((14, 23)), negotiation=True)
+
+
+def test_bucketed_error_equals_the_padded_replay():
+    rng = np.random.default_rng(0)
+    n, samples = 5, 30
+    lengths = np.array([30, 12, 25, 7, 18])
+    valid = np.arange(samples)[None, :] < lengths[:, None]
+    wrists = rng.uniform([2, 2], [18, 28], (n, samples, 2))
+    blocks = np.tile(np.array([[10.0, 5], [10, 15], [10, 25]]), (n, 1, 1))
+    labels = rng.integers(0, 4, (n, samples))
+    scenes = Scenes(SHAPE, blocks, np.ones((n, samples, 3), bool), wrists, valid, labels)
+    params = {k: v * 3 for k, v in SELECTIVE.items()}
+    params["h"] = [-4.0, -3.0, -2.0]
+    padded = error_rate(replay(params, scenes), scenes)
+    for buckets in (1, 2, 5):
+        assert np.allclose(replay_error(params, scenes, buckets), padded)
