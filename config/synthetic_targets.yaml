@@ -55,3 +55,28 @@ interviews:
     Q1_assumed_attitudes:
       negotiation: {Positive: 0.4, Mixed: 0.35, Neutral: 0.15, Negative: 0.1}
       wizard: {Positive: 0.45, Mixed: 0.3, Neutral: 0.15, Negative: 0.1}
+
+# Car assembly (Chapter 6): 16 participants in Table 6.1's orders, 3 trials per condition.
+# Objective measures: per-participant means over the three trials (Table 6.4). Table 6.4's
+# model robot share prints 0.44047, but no whole number of parts rounds to it (148 parts of
+# 336 = 0.440476, printed truncated): the target is that share, rounded.
+car:
+  orders: data/reported/table_6_1_orders.csv
+  completion_time:  {source: "Table 6.4", table: "6.4", model: ["54.20833", "5.38"], wizard: ["53.0833", "5.90856"]}
+  robot_task_share: {source: "Table 6.4 (model mean read as 0.44048)", table: "6.4", model: ["0.44048", "0.0275"], wizard: ["0.4583", "0.038391704"]}
+  conflicts:        {source: "Table 6.4", table: "6.4", model: ["0.145833", "0.171"], wizard: ["0.08333", "0.1491"]}
+  # ASSUMPTIONS sized from Table 6.6: seconds saved per trial position (learning; the
+  # Wizard's three positions spread with SS = 411.17 over 3 x 16 trials, about 3.6 s per
+  # Wizard trial, two positions apart), and the SD of a trial around its participant's
+  # condition mean (MS_error 50.9 less Table 6.4's between-participant variance, about 30).
+  learning_s_per_trial: 1.8
+  trial_noise_s: 4.0
+  perdita:
+    source: "Table 6.3 (dimension sums per trial position, both conditions)"
+    table: "6.3"
+    t1: {collaboration: ["321.563", "102.55"], interaction: ["331.875", "104.19"], robot_perception: ["438.75", "135.136"], acting: ["206.875", "42.49"]}
+    t2: {collaboration: ["340.625", "101.57"], interaction: ["349.0625", "99.34"], robot_perception: ["443.4375", "148.8"], acting: ["200.938", "65.98"]}
+    t3: {collaboration: ["315", "116.56"], interaction: ["340.938", "104.47"], robot_perception: ["440", "174.83"], acting: ["199.063", "59.11"]}
+    t4: {collaboration: ["352.5", "90.4986"], interaction: ["359.375", "90.864"], robot_perception: ["479.375", "169.14"], acting: ["205.313", "55.30"]}
+    t5: {collaboration: ["360.625", "90.637"], interaction: ["367.1875", "95.76"], robot_perception: ["478.438", "161.83"], acting: ["217.813", "53.35"]}
+    t6: {collaboration: ["365.3125", "90.98"], interaction: ["361.875", "97.96"], robot_perception: ["502.813", "154.22"], acting: ["215", "53.45"]}

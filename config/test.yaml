@@ -46,7 +46,8 @@ bayes:
   normalise: max
   runs: 1
   rope: {robot_task_share: 0.1, completion_time: 0.1, conflicts: 0.5, anthropomorphism: 0.1,
-         animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1}
+         animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1,
+         collaboration: 0.1, interaction: 0.1, robot_perception: 0.1, acting: 0.1}
   lower_is_better: [completion_time, conflicts]
 
 # PyMC estimation beside the baycomp tables (same data, normalisation and ROPE as `bayes`).
@@ -58,4 +59,4 @@ bayes_estimation:
   hdi_prob: 0.95
   normal_likelihood: [conflicts]   # tied count differences defeat a Student-t
 
-reported: data/reported/chapter5.csv
+reported: data/reported/thesis_numbers.csv

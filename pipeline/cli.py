@@ -18,7 +18,7 @@ from pipeline import compare as comparison
 from pipeline import config as config_module
 from pipeline.compare import ALL_ROWS
 from pipeline.errors import InputError
-from pipeline.hrc_measures import participant_measures
+from pipeline.hrc_measures import car_trials, participant_measures
 from pipeline.hrc_schema import (
     HRC_CHARACTERS_SCHEMA,
     INTERVIEWS_SCHEMA,
@@ -27,6 +27,7 @@ from pipeline.hrc_schema import (
 )
 from pipeline.io import sha256, write_csv, write_text
 from pipeline.render import caption_with_source, figure_title, write_all
+from pipeline.synthetic_car import simulate_car
 from pipeline.synthetic_hrc import simulate_hrc
 from pipeline.synthetic_interviews import simulate_interviews
 from pipeline.tables import build
@@ -44,6 +45,13 @@ def _synthesise_hrc(args: argparse.Namespace) -> None:
     characters, questionnaire = simulate_hrc(
         targets, args.n_participants, args.correlation, args.seed
     )
+    if "car" in targets:  # Chapter 6, in Table 6.1's orders
+        orders = pd.read_csv(targets["car"]["orders"])
+        car_characters, car_items = simulate_car(
+            targets["car"], orders, args.correlation, args.seed
+        )
+        characters = pd.concat([characters, car_characters], ignore_index=True)
+        questionnaire = pd.concat([questionnaire, car_items], ignore_index=True)
     write_csv(args.characters, characters)
     write_csv(args.questionnaire, questionnaire)
 
@@ -55,6 +63,8 @@ def _measures(args: argparse.Namespace) -> None:
         characters, questionnaire, Path(args.characters), Path(args.questionnaire)
     )
     write_csv(args.out, measures)
+    if args.car_out:
+        write_csv(args.car_out, car_trials(characters, questionnaire))
 
 
 def _calibrated_rows(targets_path: str | None, table: str) -> set[str]:
@@ -84,6 +94,8 @@ def _table(args: argparse.Namespace) -> None:
         data = {"interviews": read_validated(Path(args.interviews), INTERVIEWS_SCHEMA)}
     elif dataset == "characters":
         data = {"characters": read_validated(Path(args.characters), HRC_CHARACTERS_SCHEMA)}
+    elif dataset == "car":
+        data = {"car": pd.read_csv(args.car)}
     else:
         data = {"measures": pd.read_csv(args.measures)}
     settings = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
@@ -102,7 +114,10 @@ def _figure(args: argparse.Namespace) -> None:
 
     entry = registry.entry(args.id)
     caption = f"{figure_title(args.id)}: {entry['caption']} Data: {args.data_label}."
-    figures.render(entry, pd.read_csv(args.measures), caption, Path(args.prefix))
+    data = args.car if entry.get("dataset") == "car" else args.measures
+    if data is None:
+        raise InputError(f"figure {args.id} is built from the car trials: give --car")
+    figures.render(entry, pd.read_csv(data), caption, Path(args.prefix))
 
 
 def _ledger(args: argparse.Namespace) -> None:
@@ -131,6 +146,8 @@ def _report(args: argparse.Namespace) -> None:
         data_label=args.data_label,
         synthetic=args.synthetic,
         project=Path(args.project),
+        chapter4_tables=[Path(p) for p in args.chapter4_tables],
+        chapter4_figures=[Path(p) for p in args.chapter4_figures],
     )
     write_text(args.out, page)
 
@@ -179,6 +196,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--characters", required=True, help="hrc_characters.csv")
     p.add_argument("--questionnaire", required=True, help="questionnaire_items.csv")
     p.add_argument("--out", required=True, help="output participant_measures.csv")
+    p.add_argument("--car-out", help="output car_trials.csv (Chapter 6, one row per trial)")
     p.set_defaults(func=_measures)
 
     p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
@@ -186,7 +204,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--measures", help="participant_measures.csv (tables of measures)")
     p.add_argument("--interviews", help="interviews.csv (tables of interview codes)")
     p.add_argument("--characters", help="hrc_characters.csv (tables of per-character data)")
-    p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
+    p.add_argument("--car", help="car_trials.csv (Chapter 6 tables of per-trial data)")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--alpha", type=float, default=0.05, help="JB significance level")
     p.add_argument("--config", help="the run's resolved config (for tables with a config_section)")
     p.add_argument("--data-label", required=True, help="data source named in the caption")
@@ -198,12 +217,13 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("figure", help="draw one registry figure as PNG and PDF")
     p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.figures())}")
     p.add_argument("--measures", required=True, help="participant_measures.csv")
+    p.add_argument("--car", help="car_trials.csv (Chapter 6 figures by trial position)")
     p.add_argument("--data-label", required=True, help="data source named in the caption")
     p.add_argument("--prefix", required=True, help="output stem, e.g. reports/figures/fig_5_2")
     p.set_defaults(func=_figure)
 
     p = sub.add_parser("ledger", help="the reproduction ledger: derived, data, by-construction")
-    p.add_argument("--reported", required=True, help="data/reported/chapter5.csv")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--comparisons", nargs="+", required=True, help="per-table comparison CSVs")
     p.add_argument("--data-label", required=True)
     p.add_argument("--csv", required=True, help="output reports/ledger.csv")
@@ -226,6 +246,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--data-label", required=True)
     p.add_argument("--synthetic", action="store_true", help="data is the synthetic cohort")
     p.add_argument("--project", default=".", help="project directory (for the git commit)")
+    p.add_argument("--chapter4-tables", nargs="*", default=[], help="Chapter 4 tables (.md)")
+    p.add_argument("--chapter4-figures", nargs="*", default=[], help="Chapter 4 figures (.png)")
     p.add_argument("--out", required=True, help="output reports/report.html")
     p.set_defaults(func=_report)
 

@@ -31,12 +31,16 @@ HRC_CONDITIONS = MappingProxyType(
     {
         "exp1": ("negotiation", "no_negotiation"),
         "exp2": ("negotiation", "wizard"),
+        "car": ("model", "wizard"),
     }
 )
+# The experiments whose trials are the characters of Section 5.4 (the car task has its own).
+CHARACTER_EXPERIMENTS: tuple[str, ...] = ("exp1", "exp2")
 CONDITION_LABELS = MappingProxyType(
     {
         "exp1": {"negotiation": "With negotiation", "no_negotiation": "Without negotiation"},
         "exp2": {"negotiation": "With negotiation", "wizard": "Human decision-maker"},
+        "car": {"model": "Model", "wizard": "Wizard of Oz"},
     }
 )
 
@@ -52,6 +56,14 @@ GODSPEED_ITEMS = MappingProxyType(
 )
 GODSPEED_SCALE = (1, 5)
 
+# Chapter 6: seven car parts a trial; PeRDITA dimensions used (Section 6.5) with their items,
+# each scored 0-100 (an assumption matching the printed maxima /500, /500, /800, /300).
+CAR_PARTS = 7
+PERDITA_ITEMS = MappingProxyType(
+    {"collaboration": 5, "interaction": 5, "robot_perception": 8, "acting": 3}
+)
+PERDITA_ITEM_MAX = 100
+
 OBJECTIVE_MEASURES: tuple[str, ...] = ("completion_time", "robot_task_share", "conflicts")
 SUBJECTIVE_MEASURES: tuple[str, ...] = tuple(GODSPEED_ITEMS)
 
@@ -65,6 +77,10 @@ MEASURE_LABELS = MappingProxyType(
         "likeability": "Likeability",
         "perceived_intelligence": "Perceived Intelligence",
         "perceived_safety": "Perceived Safety",
+        "collaboration": "Collaboration (/500)",
+        "interaction": "Interaction (/500)",
+        "robot_perception": "Robot perception (/800)",
+        "acting": "Acting (/300)",
     }
 )
 
@@ -81,5 +97,6 @@ MEASURE_DECIMALS = MappingProxyType(
         "robot_task_share": (3, 3),
         "conflicts": (2, 2),
         **{dimension: (3, 3) for dimension in GODSPEED_ITEMS},
+        **{dimension: (3, 2) for dimension in PERDITA_ITEMS},  # Table 6.3
     }
 )

@@ -18,7 +18,7 @@ from analysis.consistency import anova_from_summary, d_from_f, p_from_f, pooled_
 from analysis.normality import jarque_bera
 from analysis.proportions import difference_of_proportions
 
-Key = tuple[str, str, str]  # (table, row, column) as in data/reported/chapter5.csv
+Key = tuple[str, str, str]  # (table, row, column) as in data/reported/thesis_numbers.csv
 N_PER_CONDITION = 40  # Sections 5.5.1-5.5.2
 DF_COLUMNS, DF_ERROR = 1, 2 * N_PER_CONDITION - 2
 
@@ -57,10 +57,13 @@ ANOVA_TABLES = [f"A.{i}" for i in range(1, 17)]
 CELL = {"SS": "SS_", "MS": "MS_", "df": "df_"}
 
 
-def _arithmetic(table: str) -> list[Check]:
-    """Appendix A table arithmetic: Total = Columns + Error, MS = SS/df, F = MS ratio,
-    p from F; degrees of freedom from the design (2 groups x 40)."""
+def _arithmetic(
+    table: str, df_columns: int = DF_COLUMNS, df_error: int = DF_ERROR, groups: int = 2
+) -> list[Check]:
+    """ANOVA table arithmetic: Total = Columns + Error, MS = SS/df, F = MS ratio, p from F;
+    degrees of freedom from the design (Appendix A: 2 groups x 40)."""
     k = lambda row, col: (table, row, col)  # noqa: E731
+    n = df_columns + df_error + 1
     return [
         Check(
             k("Total", "SS"),
@@ -75,9 +78,9 @@ def _arithmetic(table: str) -> list[Check]:
             lambda t, e: t - e,
         ),
         Check(
-            k("Columns", "MS"), "Columns SS / df", (k("Columns", "SS"),), lambda s: s / DF_COLUMNS
+            k("Columns", "MS"), "Columns SS / df", (k("Columns", "SS"),), lambda s: s / df_columns
         ),
-        Check(k("Error", "MS"), "Error SS / df", (k("Error", "SS"),), lambda s: s / DF_ERROR),
+        Check(k("Error", "MS"), "Error SS / df", (k("Error", "SS"),), lambda s: s / df_error),
         Check(
             k("Columns", "F"),
             "Columns MS / Error MS",
@@ -86,13 +89,15 @@ def _arithmetic(table: str) -> list[Check]:
         ),
         Check(
             k("Columns", "p"),
-            "p from F(1, 78)",
+            f"p from F({df_columns}, {df_error})",
             (k("Columns", "F"),),
-            lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+            lambda f: p_from_f(f, df_columns, df_error),
         ),
-        Check(k("Columns", "df"), "design: 2 groups", (), lambda: DF_COLUMNS),
-        Check(k("Error", "df"), "design: 80 observations - 2 groups", (), lambda: DF_ERROR),
-        Check(k("Total", "df"), "design: 80 observations - 1", (), lambda: DF_COLUMNS + DF_ERROR),
+        Check(k("Columns", "df"), f"design: {groups} groups", (), lambda: df_columns),
+        Check(
+            k("Error", "df"), f"design: {n} observations - {groups} groups", (), lambda: df_error
+        ),
+        Check(k("Total", "df"), f"design: {n} observations - 1", (), lambda: n - 1),
     ]
 
 
@@ -166,14 +171,51 @@ def _effect_sizes() -> list[Check]:
     return checks
 
 
-def _p_of_printed_f(table: str, row: str) -> Check:
-    """The p printed beside an F in the running text, from that F and df (1, 78)."""
+def _p_of_printed_f(table: str, row: str, df1: int = DF_COLUMNS, df2: int = DF_ERROR) -> Check:
+    """The p printed beside an F in the running text, from that F and its df."""
     return Check(
         (table, row, "p"),
-        "p from the text's F(1, 78)",
+        f"p from the text's F({df1}, {df2})",
         ((table, row, "F"),),
-        lambda f: p_from_f(f, DF_COLUMNS, DF_ERROR),
+        lambda f: p_from_f(f, df1, df2),
     )
+
+
+# Chapter 6 (car assembly): 16 participants, 6 trials, 3 per condition (Table 6.1).
+CAR_PARTICIPANTS, CAR_TRIALS, CAR_TRIALS_PER_CONDITION = 16, 6, 3
+CAR_DF = {  # the text's order ANOVAs of completion time: trial positions as groups
+    "order_all": (CAR_TRIALS - 1, CAR_PARTICIPANTS * CAR_TRIALS - CAR_TRIALS),
+    "order_wizard": (
+        CAR_TRIALS_PER_CONDITION - 1,
+        CAR_PARTICIPANTS * CAR_TRIALS_PER_CONDITION - CAR_TRIALS_PER_CONDITION,
+    ),
+}
+
+
+def _chapter6() -> list[Check]:
+    """Table 6.6's arithmetic, the text's p from its F (Section 6.6), the text's F against
+    Table 6.6, and Table 6.8's three posterior shares adding up to one."""
+    df1, df2 = CAR_DF["order_wizard"]
+    checks = _arithmetic("6.6", df1, df2, groups=CAR_TRIALS_PER_CONDITION)
+    checks += [_p_of_printed_f("text_6.6", row, *df) for row, df in CAR_DF.items()]
+    checks.append(
+        Check(
+            ("text_6.6", "order_wizard", "F"),
+            "Table 6.6 F",
+            (("6.6", "Columns", "F"),),
+            lambda f: f,
+        )
+    )
+    for measure in ("robot_task_share", "completion_time", "conflicts"):
+        checks.append(
+            Check(
+                ("6.8", measure, "negligible"),
+                "1 - the two other posterior shares",
+                (("6.8", measure, "model_better"), ("6.8", measure, "human_better")),
+                lambda a, b: 1 - a - b,
+            )
+        )
+    return checks
 
 
 def _text() -> list[Check]:
@@ -315,10 +357,10 @@ def _interview_counts() -> list[Check]:
 
 
 def checks() -> list[Check]:
-    """Every derived check of the thesis's Chapter 5 and Appendix A numbers."""
+    """Every derived check of the thesis's Chapter 5, Chapter 6 and Appendix A numbers."""
     out = []
     for table in ANOVA_TABLES:
         out += _arithmetic(table)
     for table, (source, measure, conditions) in OBJECTIVE_ANOVA.items():
         out += _from_descriptives(table, source, measure, conditions)
-    return out + _effect_sizes() + _text() + _conflict_counts() + _interview_counts()
+    return out + _effect_sizes() + _text() + _conflict_counts() + _interview_counts() + _chapter6()

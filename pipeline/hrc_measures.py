@@ -12,14 +12,21 @@ from pathlib import Path
 
 import pandas as pd
 
-from pipeline.constants import GODSPEED_ITEMS, HRC_CHARACTERS, HRC_CONDITIONS
+from pipeline.constants import (
+    CHARACTER_EXPERIMENTS,
+    GODSPEED_ITEMS,
+    HRC_CHARACTERS,
+    HRC_CONDITIONS,
+    PERDITA_ITEMS,
+)
 from pipeline.errors import InputError
 
 KEYS = ["experiment", "participant", "condition", "session_order"]
 
 
 def _check_design(characters: pd.DataFrame, path: Path) -> None:
-    for experiment, conditions in HRC_CONDITIONS.items():
+    for experiment in CHARACTER_EXPERIMENTS:
+        conditions = HRC_CONDITIONS[experiment]
         rows = characters[characters["experiment"] == experiment]
         if rows.empty:
             continue
@@ -45,8 +52,12 @@ def participant_measures(
     characters_path: Path = Path("hrc_characters.csv"),
     questionnaire_path: Path = Path("questionnaire_items.csv"),
 ) -> pd.DataFrame:
-    """Tidy table: experiment, participant, condition, session_order, measure, value."""
-    characters = characters[characters["experiment"].isin(HRC_CONDITIONS)]
+    """Tidy table: experiment, participant, condition, session_order, measure, value.
+
+    The car experiment's rows (if any) are its per-participant means over the three trials
+    of each condition (`car_trials`), with session_order the condition's first trial."""
+    car = car_trials(characters, questionnaire)
+    characters = characters[characters["experiment"].isin(CHARACTER_EXPERIMENTS)]
     _check_design(characters, characters_path)
     share = characters["blocks_robot"] / characters["blocks_total"]
     objective = (
@@ -61,7 +72,7 @@ def participant_measures(
     )
     godspeed = questionnaire[
         (questionnaire["instrument"] == "godspeed")
-        & questionnaire["experiment"].isin(HRC_CONDITIONS)
+        & questionnaire["experiment"].isin(CHARACTER_EXPERIMENTS)
     ]
     counts = godspeed.groupby(["experiment", "participant", "condition", "dimension"]).size()
     expected = counts.index.get_level_values("dimension").map(GODSPEED_ITEMS)
@@ -77,7 +88,8 @@ def participant_measures(
         .mean()
         .rename(columns={"score": "value"})
     )
-    measures = pd.concat([objective, subjective], ignore_index=True)
+    frames = [objective, subjective] + ([_car_means(car)] if not car.empty else [])
+    measures = pd.concat(frames, ignore_index=True)
     return measures.sort_values(["experiment", "measure", "condition", "participant"]).reset_index(
         drop=True
     )
@@ -90,3 +102,39 @@ def paired_values(measures: pd.DataFrame, experiment: str, measure: str) -> pd.D
         raise InputError(f"no {measure!r} values for experiment {experiment!r}")
     wide = rows.pivot(index="participant", columns="condition", values="value")
     return wide[list(HRC_CONDITIONS[experiment])]
+
+
+CAR_MEASURES = ("completion_time", "robot_task_share", "conflicts", *PERDITA_ITEMS)
+
+
+def car_trials(characters: pd.DataFrame, questionnaire: pd.DataFrame) -> pd.DataFrame:
+    """One row per car-assembly participant and trial (Section 6.5): trial position,
+    condition, completion time, robot task share (parts of 7), conflicts, and each PeRDITA
+    dimension (the sum of its items)."""
+    car = characters[characters["experiment"] == "car"]
+    if car.empty:
+        return pd.DataFrame(columns=["participant", "trial", "condition", *CAR_MEASURES])
+    trials = car.assign(
+        trial=car["session_order"],
+        completion_time=car["time_s"],
+        robot_task_share=car["blocks_robot"] / car["blocks_total"],
+    )[["participant", "trial", "condition", "completion_time", "robot_task_share", "conflicts"]]
+    items = questionnaire[
+        (questionnaire["experiment"] == "car") & (questionnaire["instrument"] == "perdita")
+    ]
+    perdita = items.pivot_table(
+        index=["participant", "trial"], columns="dimension", values="score", aggfunc="sum"
+    ).reset_index()
+    merged = trials.merge(perdita, on=["participant", "trial"], how="left")
+    return merged.sort_values(["participant", "trial"]).reset_index(drop=True)
+
+
+def _car_means(trials: pd.DataFrame) -> pd.DataFrame:
+    """Per participant and condition, the mean over its trials (Table 6.4, 6.2)."""
+    present = [m for m in CAR_MEASURES if m in trials.columns]
+    means = trials.groupby(["participant", "condition"], as_index=False).agg(
+        session_order=("trial", "min"), **{m: (m, "mean") for m in present}
+    )
+    return means.assign(experiment="car").melt(
+        id_vars=KEYS, value_vars=present, var_name="measure", value_name="value"
+    )

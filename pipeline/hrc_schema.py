@@ -12,14 +12,23 @@ from pathlib import Path
 import pandas as pd
 import pandera.pandas as pa
 
-from pipeline.constants import GODSPEED_ITEMS, GODSPEED_SCALE, HRC_CHARACTERS, blocks_of
+from pipeline.constants import (
+    CAR_PARTS,
+    GODSPEED_ITEMS,
+    GODSPEED_SCALE,
+    HRC_CHARACTERS,
+    PERDITA_ITEM_MAX,
+    PERDITA_ITEMS,
+    blocks_of,
+)
 from pipeline.errors import InputError
 from pipeline.validation import validate
 
 EXPERIMENTS = ["exp1", "exp2", "car"]
 CONDITIONS = ["negotiation", "no_negotiation", "wizard", "model"]
 INSTRUMENTS = ["godspeed", "perdita"]
-_BLOCKS = {c: blocks_of(c) for c in HRC_CHARACTERS}
+CAR = "car"  # the character column of the car experiment (Chapter 6): one car, 7 parts
+_BLOCKS = {c: blocks_of(c) for c in HRC_CHARACTERS} | {CAR: CAR_PARTS}
 
 
 def _column(dtype, *checks: pa.Check) -> pa.Column:
@@ -41,7 +50,7 @@ HRC_CHARACTERS_SCHEMA = pa.DataFrameSchema(
         "condition": _column(str, _isin(CONDITIONS)),
         "session_order": _column(int, _at_least(1)),
         "character_order": _column(int, _at_least(1)),
-        "character": _column(str, _isin(list(HRC_CHARACTERS))),
+        "character": _column(str, _isin([*HRC_CHARACTERS, CAR])),
         "blocks_total": _column(int, _at_least(1)),
         "blocks_robot": _column(int, _at_least(0)),
         "time_s": _column(float, pa.Check.gt(0, error="a time in seconds > 0")),
@@ -54,10 +63,10 @@ HRC_CHARACTERS_SCHEMA = pa.DataFrameSchema(
         ),
         pa.Check(
             lambda df: df["blocks_total"] == df["character"].map(_BLOCKS),
-            error="blocks_total = the segments of the character (H 5, 6 6, 8 7, ...)",
+            error="blocks_total = the segments of the character (H 5, 6 6, 8 7, ...; car 7)",
         ),
     ],
-    unique=["experiment", "participant", "condition", "character"],
+    unique=["experiment", "participant", "condition", "session_order", "character"],
     strict=True,
     ordered=False,
 )
@@ -87,6 +96,21 @@ QUESTIONNAIRE_SCHEMA = pa.DataFrameSchema(
         ),
         pa.Check(
             lambda df: (
+                (df["instrument"] != "perdita")
+                | df["score"].between(0, PERDITA_ITEM_MAX) & (df["score"] % 1 == 0)
+            ),
+            error=f"a whole PeRDITA item score from 0 to {PERDITA_ITEM_MAX}",
+        ),
+        pa.Check(
+            lambda df: (
+                (df["instrument"] != "perdita")
+                | (df["item"] <= df["dimension"].map(PERDITA_ITEMS).fillna(0))
+            ),
+            error="a PeRDITA dimension and item number within it "
+            + ", ".join(f"{k} 1-{v}" for k, v in PERDITA_ITEMS.items()),
+        ),
+        pa.Check(
+            lambda df: (
                 (df["instrument"] != "godspeed")
                 | (df["item"] <= df["dimension"].map(GODSPEED_ITEMS).fillna(0))
             ),
@@ -94,7 +118,7 @@ QUESTIONNAIRE_SCHEMA = pa.DataFrameSchema(
             + ", ".join(f"{k} 1-{v}" for k, v in GODSPEED_ITEMS.items()),
         ),
     ],
-    unique=["experiment", "participant", "condition", "instrument", "dimension", "item"],
+    unique=["experiment", "participant", "condition", "trial", "instrument", "dimension", "item"],
     strict=True,
     ordered=False,
 )
@@ -137,6 +161,8 @@ _WIDE_CHECK_COLUMN = {
     "a whole Godspeed score": "score",
     "a Godspeed dimension": "dimension",
     "a Godspeed item number": "item",
+    "a whole PeRDITA item score": "score",
+    "a PeRDITA dimension and item": "item",
     "a code of its question": "code",
 }
 

@@ -220,12 +220,13 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         ],
     )
     lines = [
-        "# Reproduction ledger: Chapter 5 and Appendix A",
+        "# Reproduction ledger: Chapters 5-6 and Appendix A",
         "",
-        f"Data: {data_label}. Every number the thesis prints (data/reported/chapter5.csv) beside "
-        "what recomputes it. Kinds: `derived` = from the thesis's own other numbers, over the "
-        "rounding intervals of the inputs (evidence about the thesis itself); `data` = from the "
-        "input data (evidence only when the data is real); `by-construction` = the synthetic "
+        f"Data: {data_label}. Every number the thesis prints "
+        "(data/reported/thesis_numbers.csv) beside what recomputes it. Kinds: `derived` = "
+        "from the thesis's own other numbers, over the rounding intervals of the inputs "
+        "(evidence about the thesis itself); `data` = from the input data "
+        "(evidence only when the data is real); `by-construction` = the synthetic "
         "cohort was calibrated to it (no evidence); `none` = nothing recomputes it yet. A number "
         "counts once per kind, as a match if any method of that kind matches.",
         "",

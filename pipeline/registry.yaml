@@ -1,6 +1,6 @@
 # Registry of the thesis's tables: one entry a table, rules and targets are generated from it.
 # id: output stem under reports/tables/; builder: a function in pipeline/tables.py;
-# reported: the table key in data/reported/chapter5.csv; caption: the thesis's caption;
+# reported: the table key in data/reported/thesis_numbers.csv; caption: the thesis's caption;
 # dataset: measures (per-participant measures, the default) or interviews; label: how
 # tables the thesis does not number are titled; options: builder arguments; config_section:
 # a config section whose keys are passed to the builder too (conventions users may change).
@@ -161,6 +161,97 @@ tables:
       # smallest differences of interest, raw units (this project's choice): 30 s of
       # completion time, 2 points of robot share, half a conflict, half a Godspeed point
       equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
+  - id: table_6_1
+    chapter: "6"
+    builder: car_tables.orders
+    dataset: car
+    experiment: car
+    reported: "none"
+    caption: "Random order of trials for 16 participants. H is for the \"Wizard of Oz\" condition and M is for the Model condition."
+  - id: table_6_2
+    chapter: "6"
+    builder: descriptives
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    reported: "none"
+    caption: "Mean and standard deviation of the PeRDITA dimensions per condition (each participant's mean over its three trials)."
+  - id: table_6_3
+    chapter: "6"
+    builder: car_tables.by_position
+    dataset: car
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    reported: "6.3"
+    caption: "Mean and standard deviation of subjective measures based on the trial order."
+  - id: table_6_4
+    chapter: "6"
+    builder: descriptives
+    experiment: car
+    measures: [completion_time, robot_task_share, conflicts]
+    reported: "6.4"
+    caption: "Mean and standard deviation of the objective measure based on conditions."
+  - id: table_6_5
+    chapter: "6"
+    builder: car_tables.order_anova
+    dataset: car
+    experiment: car
+    measures: [completion_time]
+    reported: "text_6.6"
+    caption: "ANOVA Table for task completion time based on the order of trials (all six trial positions)."
+  - id: table_6_6
+    chapter: "6"
+    builder: car_tables.order_anova
+    dataset: car
+    experiment: car
+    measures: [completion_time]
+    reported: "6.6"
+    caption: "ANOVA Table for task completion time of the Wizard of Oz condition based on the order of its trials."
+    options: {condition: wizard}
+  - id: table_6_7
+    chapter: "6"
+    builder: car_tables.by_position
+    dataset: car
+    experiment: car
+    measures: [completion_time, robot_task_share, conflicts]
+    reported: "none"
+    caption: "Mean and standard deviation of objective measures based on the trial order."
+  - id: table_6_8
+    chapter: "6"
+    builder: bayes_rope
+    config_section: bayes
+    experiment: car
+    measures: [robot_task_share, completion_time, conflicts]
+    reported: "6.8"
+    caption: "Bayesian Comparison for the objective measures."
+  - id: table_6_9
+    chapter: "6"
+    builder: bayes_rope
+    config_section: bayes
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    reported: "none"
+    caption: "Bayesian Comparison for the subjective measures."
+  - id: table_within_car
+    chapter: "6"
+    label: "Within-subject re-analysis, car assembly"
+    builder: within_subject
+    experiment: car
+    measures: [completion_time, robot_task_share, conflicts, collaboration, interaction, robot_perception, acting]
+    reported: "none"
+    caption: "The thesis's test (one-way ANOVA) beside the paired tests the within-subject design calls for (car assembly, per-participant means over three trials)."
+    options:
+      # smallest differences of interest, raw units (this project's choice): 5 s, 1 part
+      # in 7 (0.14 of the share), half a conflict a trial, 10% of each PeRDITA maximum
+      equivalence_bounds: {completion_time: 5, robot_task_share: 0.14, conflicts: 0.5, collaboration: 50, interaction: 50, robot_perception: 80, acting: 30}
+  - id: table_mixed_car
+    chapter: "6"
+    label: "Mixed model with trial position, car assembly"
+    builder: car_tables.mixed_order
+    dataset: car
+    experiment: car
+    measures: [completion_time, robot_task_share, conflicts, collaboration, interaction, robot_perception, acting]
+    reported: "none"
+    caption: "Each measure per trial: condition and trial position as fixed effects, a random intercept per participant (what the repeated, counterbalanced design calls for)."
   - id: table_A_1
     chapter: "A"
     builder: anova
@@ -288,6 +379,74 @@ figures:
     experiment: exp2
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     caption: "Bar graph for the Godspeed questionnaire. Mean value of all categories for the second experiment. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_3
+    chapter: "6"
+    builder: condition_bars
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    caption: "Bar graph for Mean value of subjective measures from the PeRDITA questionnaire. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_4
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    caption: "Bar graph for Mean value of subjective measures from the PeRDITA questionnaire based on order of the trials. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_5
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    options: {condition: model}
+    caption: "Bar graph of mean subjective measures for 3 trials using the model. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_6
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [collaboration, interaction, robot_perception, acting]
+    options: {condition: wizard}
+    caption: "Bar graph for Mean Subjective Measures for 3 trials with human decision-maker. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_7
+    chapter: "6"
+    builder: condition_bars
+    experiment: car
+    measures: [completion_time]
+    caption: "Bar graph of mean task completion time based on conditions. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_8
+    chapter: "6"
+    builder: condition_bars
+    experiment: car
+    measures: [robot_task_share]
+    caption: "Bar graph of mean robot task share based on conditions. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_9
+    chapter: "6"
+    builder: condition_bars
+    experiment: car
+    measures: [conflicts]
+    caption: "Bar graph of mean the number of the conflicts based on conditions. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_10
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [completion_time]
+    caption: "Bar graph of mean of task completion time (/second) based on the trial order. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_11
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [robot_task_share]
+    caption: "Bar graph of mean of robot task share based on the trial order. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_6_12
+    chapter: "6"
+    builder: position_bars
+    dataset: car
+    experiment: car
+    measures: [conflicts]
+    caption: "Bar graph of mean of the number of the conflicts based on the trial order. Error bars are +-1 SEM (Standard Error of Mean)."
   - id: fig_A_1
     chapter: "A"
     builder: boxplots

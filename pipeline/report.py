@@ -35,6 +35,7 @@ PACKAGES = (
     "arviz",
     "baycomp",
     "pingouin",
+    "deap",
 )
 CHAPTERS = {
     "4": "Chapter 4: policy models",
@@ -81,6 +82,36 @@ def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
     }
 
 
+def _extra_table_item(markdown_path: Path) -> dict:
+    """A table rendered outside the registry (Chapter 4): its CSV, caption and notes."""
+    frame = pd.read_csv(markdown_path.with_suffix(".csv"), dtype=str, keep_default_na=False)
+    first = markdown_path.read_text().splitlines()[0]  # "**Title:** caption"
+    label, _, caption = first.removeprefix("**").partition(":** ")
+    return {
+        "id": markdown_path.stem,
+        "title": label,
+        "html": _html_table(
+            frame, f"<strong>{html.escape(label)}:</strong> {html.escape(caption)}"
+        ),
+        "notes": _notes(markdown_path),
+        "compared": "none (not in the ledger)",
+    }
+
+
+def _extra_figure_item(png_path: Path) -> dict:
+    """A figure outside the registry; its caption is printed under the plot in the image."""
+    png = base64.b64encode(png_path.read_bytes()).decode()
+    name = figure_title(png_path.stem) if png_path.stem[4].isdigit() else png_path.stem
+    return {
+        "id": png_path.stem,
+        "title": name,
+        "html": f'<figure><img src="data:image/png;base64,{png}" alt="{html.escape(name)}" '
+        f'style="max-width:100%"></figure>',
+        "notes": [],
+        "compared": None,
+    }
+
+
 def _notes(markdown_path: Path) -> list[str]:
     return [ln[2:] for ln in markdown_path.read_text().splitlines() if ln.startswith("- ")]
 
@@ -113,12 +144,20 @@ def build(
     data_label: str,
     synthetic: bool,
     project: Path,
+    chapter4_tables: list[Path] = (),
+    chapter4_figures: list[Path] = (),
 ) -> str:
-    """The report page as a string."""
+    """The report page as a string; Chapter 4's tables and figures (built outside the
+    registry, from the motion logs and the model fits) are given as paths."""
     ledger = pd.read_csv(ledger_csv, dtype={"table": str, "printed": str})
     chapters = []
     for key, name in CHAPTERS.items():
         entries = [e for e in registry.tables().values() if e["chapter"] == key]
+        if key == "4" and (chapter4_tables or chapter4_figures):
+            items = [_extra_table_item(Path(p)) for p in chapter4_tables]
+            items += [_extra_figure_item(Path(p)) for p in chapter4_figures]
+            chapters.append({"name": name, "tables": items})
+            continue
         if not entries and not any(f["chapter"] == key for f in registry.figures().values()):
             continue
         items = [

@@ -21,6 +21,7 @@ import pandas as pd
 
 from pipeline.calibrate import Target, calibrate, standardise
 from pipeline.constants import (
+    CHARACTER_EXPERIMENTS,
     GODSPEED_ITEMS,
     GODSPEED_SCALE,
     HRC_CHARACTERS,
@@ -197,7 +198,8 @@ def simulate_hrc(
     rng = np.random.default_rng(seed)
     blocks = np.array([blocks_of(c) for c in HRC_CHARACTERS])
     characters, items = [], []
-    for experiment, conditions in HRC_CONDITIONS.items():
+    for experiment in CHARACTER_EXPERIMENTS:
+        conditions = HRC_CONDITIONS[experiment]
         values = participant_summaries(
             targets[experiment], conditions, n_participants, within_subject_correlation, rng
         )

@@ -14,7 +14,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from pipeline.constants import HRC_CONDITIONS
+from pipeline.constants import CHARACTER_EXPERIMENTS, HRC_CONDITIONS
 
 ATTITUDES = ("Positive", "Mixed", "Neutral", "Negative")
 
@@ -45,7 +45,8 @@ def simulate_interviews(
     """The ``interviews`` table: experiment, participant, question, condition, code."""
     rng = np.random.default_rng(seed)
     rows = []
-    for experiment, conditions in HRC_CONDITIONS.items():
+    for experiment in CHARACTER_EXPERIMENTS:  # the car experiment has no interviews
+        conditions = HRC_CONDITIONS[experiment]
         spec = targets[experiment]
         preferences = list(rng.permutation(_answers(spec["Q2"], n_participants)))
         likeness = _follow(preferences, _answers(spec["Q3"], n_participants), agreement, rng)

@@ -2,11 +2,12 @@
 
 Each builder returns a ``BuiltTable``: ``display`` in the thesis's layout (strings,
 formatted as the thesis prints them) and ``values``, the same numbers long and unrounded,
-keyed like ``data/reported/chapter5.csv`` (row, column) so they can be compared.
+keyed like ``data/reported/thesis_numbers.csv`` (row, column) so they can be compared.
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Decimal
@@ -371,7 +372,7 @@ def time_per_block(
 
 
 BAYES_COLUMNS = ("model_better", "negligible", "human_better")
-OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human"}
+OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human", "car": "Human"}
 
 
 def bayes_rope(
@@ -390,8 +391,11 @@ def bayes_rope(
     """Tables 5.10 / 5.11: Bayesian correlated t-test of the model against the other
     condition with a ROPE, every convention the thesis leaves implicit set in the config."""
     conditions = HRC_CONDITIONS[experiment]
-    if x not in conditions:
+    model = conditions[0]  # the architecture's condition: negotiation, or model (car task)
+    if x not in (*HRC_CONDITIONS["exp2"], *conditions):
         raise ValueError(f"bayes.x must be one of {list(conditions)}, got {x!r}")
+    # bayes.x names the model's side as "negotiation" and the human's as "wizard"
+    x = x if x in conditions else (model if x == "negotiation" else "wizard")
     y = next(c for c in conditions if c != x)
     rows, records = [], []
     for measure in items:
@@ -403,8 +407,8 @@ def bayes_rope(
         # P(y - x < -rope) is "y is lower"; which tail means "the model is better" depends on
         # the measure's direction and on which condition is y
         y_lower, y_higher = result.p_below, result.p_above
-        model_lower = y_lower if y == "negotiation" else y_higher
-        model_higher = y_higher if y == "negotiation" else y_lower
+        model_lower = y_lower if y == model else y_higher
+        model_higher = y_higher if y == model else y_lower
         if measure in lower_is_better:
             model_better, other_better = model_lower, model_higher
         else:
@@ -535,5 +539,14 @@ def build(
         options |= (settings or {}).get(section, {})
     if entry.get("seeded"):
         options["seed"] = (settings or {})["seed"]
-    builder = BUILDERS[entry["builder"]]
+    builder = BUILDERS.get(entry["builder"]) or _builder_in_module(entry["builder"])
     return builder(frame, experiment, list(entry.get("measures", [])), alpha, **options)
+
+
+def _builder_in_module(name: str) -> Callable[..., BuiltTable]:
+    """A builder named 'module.function' in a module of pipeline (Chapter 6's car_tables),
+    imported on use because those modules import this one."""
+    module, _, function = name.partition(".")
+    if not function:
+        raise KeyError(f"unknown table builder {name!r}; known: {', '.join(BUILDERS)}")
+    return getattr(importlib.import_module(f"pipeline.{module}"), function)

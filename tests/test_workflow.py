@@ -50,14 +50,14 @@ def test_dry_run_lists_every_table(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
-    assert counts["table"] == 36 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
+    assert counts["table"] == 47 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
     assert counts["synthetic_interviews"] == 1 and counts["report"] == 1
-    assert counts["manifest"] == 1 and counts["figure"] == 8
+    assert counts["manifest"] == 1 and counts["figure"] == 18
     assert counts["synthetic_motion"] == 2 and counts["motion_fit_input"] == 2
     assert counts["motion_summary"] == 1 and counts["motion_figure"] == 4
     assert counts["fit_policy"] == 2 and counts["fit_negotiation"] == 3
     assert counts["chapter4_tables"] == 1 and counts["chapter4_figures"] == 1
-    assert counts["total"] == 68
+    assert counts["total"] == 90
 
 
 def test_one_table_builds_only_what_it_needs(workdir):

@@ -2,6 +2,8 @@
 import sys
 from pathlib import Path
 
+import yaml
+
 from pipeline import registry
 
 PYTHON = sys.executable
@@ -14,6 +16,8 @@ if SYNTHETIC_HRC:
     HRC_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
     TARGETS = config["synthetic"]["hrc"]["targets"]
     DATA_LABEL = f"synthetic cohort, seed {SEED}"
+    CAR_ORDERS = [yaml.safe_load(Path(TARGETS).read_text()).get("car", {}).get("orders")]
+    CAR_ORDERS = [p for p in CAR_ORDERS if p]  # Table 6.1, read by the synthetic cohort
 else:
     HRC_CHARACTERS = config["input"]["hrc"]["characters"]
     HRC_QUESTIONNAIRE = config["input"]["hrc"]["questionnaire"]
@@ -49,6 +53,7 @@ def table_data(wildcards):
         "interviews": INTERVIEWS,
         "characters": HRC_CHARACTERS,
         "measures": "results/hrc/participant_measures.csv",
+        "car": "results/hrc/car_trials.csv",
     }[dataset]
 
 
@@ -107,3 +112,14 @@ CHAPTER4_OUTPUTS = CHAPTER4_TABLES + CHAPTER4_FIGURES + [
     for m in CHAPTER4_MODELS + [f"negotiation_{c}" for c in NEGOTIATION_MODEL]
     for f in ("fit.json", "replay.parquet")
 ]
+
+# What the report shows for Chapter 4 (built outside the registry).
+CHAPTER4_REPORT_TABLES = [
+    f"reports/tables/{t}.md"
+    for t in ("table_motion_cohort", "table_motion_demographics", "table_4_1", "table_4_2",
+              "table_4_3", "table_4_9_correlations")
+]
+CHAPTER4_REPORT_FIGURES = [
+    f"reports/figures/{f}.png"
+    for f in ("fig_3_4", "fig_4_3", "fig_4_4", "fig_4_5")
+] + [f"reports/figures/fig_motion_{c}.png" for c in MOTION_CONDITIONS]

@@ -39,6 +39,7 @@ if SYNTHETIC_HRC:
     rule synthetic_hrc:
         input:
             targets=TARGETS,
+            orders=CAR_ORDERS,
             code=CODE,
         output:
             characters=HRC_CHARACTERS,
@@ -88,7 +89,8 @@ rule hrc_measures:
         questionnaire=HRC_QUESTIONNAIRE,
         code=CODE,
     output:
-        "results/hrc/participant_measures.csv",
+        measures="results/hrc/participant_measures.csv",
+        car="results/hrc/car_trials.csv",
     params:
         python=PYTHON,
     conda:
@@ -97,5 +99,5 @@ rule hrc_measures:
         "logs/hrc_measures.log",
     shell:
         "{params.python} -m pipeline measures --characters {input.characters}"
-        " --questionnaire {input.questionnaire} --out {output}"
+        " --questionnaire {input.questionnaire} --out {output.measures} --car-out {output.car}"
         " 2> {log} || (cat {log} >&2; exit 1)"

@@ -35,6 +35,7 @@ rule table:
 rule figure:
     input:
         measures="results/hrc/participant_measures.csv",
+        car="results/hrc/car_trials.csv",
         code=CODE,
     output:
         png="reports/figures/{figure}.png",
@@ -49,6 +50,7 @@ rule figure:
         "logs/figures/{figure}.log",
     shell:
         "{params.python} -m pipeline figure --id {wildcards.figure} --measures {input.measures}"
+        " --car {input.car}"
         " --data-label '{params.label}' --prefix {params.prefix} 2> {log}"
         " || (cat {log} >&2; exit 1)"
 
@@ -80,6 +82,8 @@ rule report:
         figures=FIGURE_OUTPUTS,
         comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
         ledger="reports/ledger.csv",
+        chapter4_tables=CHAPTER4_REPORT_TABLES,
+        chapter4_figures=CHAPTER4_REPORT_FIGURES,
         config="results/config.resolved.yaml",
         data=[HRC_CHARACTERS, HRC_QUESTIONNAIRE, INTERVIEWS, config["reported"]]
         + ([TARGETS] if TARGETS else []),
@@ -99,7 +103,9 @@ rule report:
         "{params.python} -m pipeline report --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison --ledger {input.ledger} --config {input.config}"
         " --inputs {input.data} --data-label '{params.label}' {params.synthetic}"
-        " --project {params.project} --out {output} 2> {log} || (cat {log} >&2; exit 1)"
+        " --project {params.project} --chapter4-tables {input.chapter4_tables}"
+        " --chapter4-figures {input.chapter4_figures}"
+        " --out {output} 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule manifest:

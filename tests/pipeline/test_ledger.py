@@ -86,7 +86,7 @@ def test_impossible_implied_correlation():
 
 
 def test_thesis_ledger_finds_the_known_inconsistencies():
-    reported = read_reported(ROOT / "data" / "reported" / "chapter5.csv")
+    reported = read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
     rows = ledger.derived_rows(reported)
     bad = ledger.inconsistencies(rows)
     keys = set(zip(bad.table, bad.row, bad.column, strict=True))
@@ -97,3 +97,46 @@ def test_thesis_ledger_finds_the_known_inconsistencies():
     assert "match" in set(fine.verdict)  # F = its own MS ratio
     z = rows[(rows.table == "5.13") & (rows.column == "p")]
     assert (z.verdict == "match").all()  # one-sided upper-tail p of the printed z
+
+
+def car_anova_rows(groups, f_override=None):
+    """A Table 6.6 printed from three groups of 16 (the Wizard's trial positions)."""
+    t = anova1(groups)
+    g = lambda v: f"{v:.6g}"  # noqa: E731
+    return [
+        ("6.6", "Columns", "SS", g(t.ss_columns)),
+        ("6.6", "Columns", "df", "2"),
+        ("6.6", "Columns", "MS", g(t.ms_columns)),
+        ("6.6", "Columns", "F", f_override or g(t.f)),
+        ("6.6", "Columns", "p", g(t.p)),
+        ("6.6", "Error", "SS", g(t.ss_error)),
+        ("6.6", "Error", "df", "45"),
+        ("6.6", "Error", "MS", g(t.ms_error)),
+        ("6.6", "Total", "SS", g(t.ss_total)),
+        ("6.6", "Total", "df", "47"),
+    ]
+
+
+def test_chapter_6_anova_checks_use_its_own_design():
+    rng = np.random.default_rng(5)
+    groups = [rng.normal(m, 7, 16) for m in (57, 53, 51)]
+    table = ledger.derived_rows(reported_frame(car_anova_rows(groups))).set_index(["row", "column"])
+    assert (table["verdict"] == "match").all()
+    assert table.loc[("Columns", "p"), "method"] == "p from F(2, 45)"
+    bad = ledger.derived_rows(reported_frame(car_anova_rows(groups, f_override="9.5")))
+    assert set(
+        bad.loc[bad["verdict"] == "differs", "row"]
+        + "/"
+        + bad.loc[bad["verdict"] == "differs", "column"]
+    ) == {"Columns/F", "Columns/p"}
+
+
+def test_thesis_chapter_6_numbers():
+    """On the transcribed thesis: Table 6.6 and the text's order F values hold; Table 6.8's
+    completion-time shares add up to 1.000014, not 1."""
+    rows = ledger.derived_rows(read_reported(ROOT / "data/reported/thesis_numbers.csv"))
+    six = rows[rows["table"].isin(["6.6", "text_6.6", "6.8"])].set_index(["table", "row", "column"])
+    assert (six.loc["6.6", "verdict"] == "match").all()
+    assert six.loc[("text_6.6", "order_all", "p"), "recomputed"] == pytest.approx(0.0320, abs=5e-4)
+    assert six.loc[("6.8", "completion_time", "negligible"), "verdict"] == "differs"
+    assert six.loc[("6.8", "robot_task_share", "negligible"), "verdict"] == "match"

@@ -18,7 +18,7 @@ def measures(cohort):
 
 def test_summaries_round_to_every_target(measures, targets):
     for experiment, spec in targets.items():
-        if experiment == "interviews":
+        if experiment in ("interviews", "car"):  # the car cohort: test_synthetic_car.py
             continue
         for measure, by_condition in spec.items():
             wide = paired_values(measures, experiment, measure)

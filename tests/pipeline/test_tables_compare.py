@@ -8,21 +8,34 @@ from scipy import stats
 
 from pipeline import registry
 from pipeline.compare import compare
-from pipeline.hrc_measures import paired_values, participant_measures
+from pipeline.hrc_measures import car_trials, paired_values, participant_measures
 from pipeline.render import latex, markdown
+from pipeline.synthetic_car import simulate_car
 from pipeline.synthetic_interviews import simulate_interviews
 from pipeline.tables import build, format_fixed, format_p
 
 
 @pytest.fixture(scope="module")
-def measures(cohort):
-    return participant_measures(*cohort)
+def with_car(cohort, targets, root):
+    orders = pd.read_csv(root / targets["car"]["orders"])
+    car = simulate_car(targets["car"], orders, 0.5, seed=4)
+    return tuple(pd.concat([a, b], ignore_index=True) for a, b in zip(cohort, car, strict=True))
 
 
 @pytest.fixture(scope="module")
-def data(measures, targets, cohort):
+def measures(with_car):
+    return participant_measures(*with_car)
+
+
+@pytest.fixture(scope="module")
+def data(measures, targets, with_car):
     interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=3)
-    return {"measures": measures, "interviews": interviews, "characters": cohort[0]}
+    return {
+        "measures": measures,
+        "interviews": interviews,
+        "characters": with_car[0],
+        "car": car_trials(*with_car),
+    }
 
 
 def test_format_fixed_rounds_half_up_from_shortest_repr():
@@ -192,3 +205,26 @@ def test_time_per_block_reads_first_and_last_characters(cohort):
     first = rows[rows.character_order == 1]
     expected = (first.time_s / first.blocks_total).mean()
     assert values[("time_per_block_negotiation/first", "mean")] == pytest.approx(expected)
+
+
+def test_car_order_anova_equals_scipy(data):
+    built = build(registry.entry("table_6_6"), data, alpha=0.05)
+    trials = data["car"][data["car"]["condition"] == "wizard"].copy()
+    trials["rank"] = trials.groupby("participant")["trial"].rank()
+    ref = stats.f_oneway(*[g["completion_time"] for _, g in trials.groupby("rank")])
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("Columns", "F")] == pytest.approx(ref.statistic, rel=1e-10)
+    assert values[("order_wizard", "p")] == pytest.approx(ref.pvalue, rel=1e-8)
+
+
+def test_car_mixed_model_equals_statsmodels(data):
+    import statsmodels.formula.api as smf
+
+    built = build(registry.entry("table_mixed_car"), data, alpha=0.05)
+    trials = data["car"].assign(wizard=(data["car"]["condition"] == "wizard").astype(float))
+    ref = smf.mixedlm(
+        "completion_time ~ wizard + trial", trials, groups=trials["participant"]
+    ).fit()
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("completion_time", "wizard_effect")] == pytest.approx(ref.params["wizard"])
+    assert values[("completion_time", "position_slope")] == pytest.approx(ref.params["trial"])
