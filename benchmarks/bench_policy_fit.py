@@ -18,31 +18,32 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import yaml
 from threadpoolctl import threadpool_limits
 
 from dnf_core.policies import PARAMETERS, error_rate, replay, replay_error
 from pipeline.chapter4_fit import BOUNDS, as_params, split_groups
-from pipeline.chapter4_scenes import Grid, build_scenes
-from pipeline.motion_schema import TABLES, read_motion_logs
+from pipeline.chapter4_scenes import Grid, load_scenes
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def training_scenes(experiment: str, config: dict, negotiation: bool):
+def training_scenes(
+    experiment: str,
+    config: dict,
+    negotiation: bool,
+    condition: str = "distance",
+    shortlist: bool = False,
+):
+    """The training trials of one condition, as the fit sees them (the default config)."""
     section = config["chapter4"]
-    logs = read_motion_logs(
-        {n: ROOT / f"data/raw/synthetic/motion/{experiment}/{n}.parquet" for n in TABLES}
-    )
-    samples = pd.read_parquet(ROOT / f"results/motion/{experiment}/fit_input.parquet")
-    samples = samples[samples["condition"] == "distance"]
-    scenes, index = build_scenes(
-        samples,
-        logs["blocks"],
-        logs["picks"],
+    scenes, index = load_scenes(
+        ROOT / f"results/motion/{experiment}/fit_input.parquet",
+        ROOT / f"data/raw/synthetic/motion/{experiment}",
+        condition,
         Grid(section["grid_cell_m"]),
-        with_partner=negotiation,
+        shortlist,
+        negotiation,
     )
     split = split_groups(
         index.frame["group"].unique().tolist(), config["seed"], section["train_share"]

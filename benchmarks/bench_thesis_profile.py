@@ -17,13 +17,11 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import yaml
 
+from benchmarks.bench_policy_fit import training_scenes
 from dnf_core.genetic import GASettings
-from pipeline.chapter4_fit import FitSettings, fit_policy, split_groups
-from pipeline.chapter4_scenes import Grid, build_scenes
-from pipeline.motion_schema import TABLES, read_motion_logs
+from pipeline.chapter4_fit import FitSettings, fit_policy
 
 ROOT = Path(__file__).resolve().parents[1]
 FITS = (  # name, experiment, condition, shortlist, negotiation
@@ -44,23 +42,7 @@ def main() -> None:
     thesis = section["profiles"]["thesis"]
     totals = np.zeros(2)
     for name, experiment, condition, shortlist, negotiation in FITS:
-        logs = read_motion_logs(
-            {n: ROOT / f"data/raw/synthetic/motion/{experiment}/{n}.parquet" for n in TABLES}
-        )
-        samples = pd.read_parquet(ROOT / f"results/motion/{experiment}/fit_input.parquet")
-        samples = samples[samples["condition"] == condition]
-        scenes, index = build_scenes(
-            samples,
-            logs["blocks"],
-            logs["picks"],
-            Grid(section["grid_cell_m"]),
-            shortlist=shortlist,
-            with_partner=negotiation,
-        )
-        split = split_groups(
-            index.frame["group"].unique().tolist(), config["seed"], section["train_share"]
-        )
-        train = scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
+        train = training_scenes(experiment, config, negotiation, condition, shortlist)
         ga = GASettings(
             population=thesis["population"],
             max_generations=args.generations,

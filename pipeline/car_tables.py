@@ -17,7 +17,7 @@ import statsmodels.formula.api as smf
 
 from analysis import anova1
 from pipeline.constants import CONDITION_LABELS, MEASURE_LABELS
-from pipeline.tables import BuiltTable, format_fixed
+from pipeline.tables import BuiltTable, anova_records, format_fixed
 
 SHORT = {"model": "M", "wizard": "H"}  # Table 6.1's letters: H = Wizard of Oz, M = Model
 
@@ -87,13 +87,7 @@ def order_anova(
     )
     own = ranked[ranked["condition"] == condition] if condition else trials
     table = _anova_of_positions(own, measure).to_frame()
-    keys = {"Prob>F": "p"}
-    records = [
-        (r["Source"], keys.get(col, col), float(r[col]))
-        for _, r in table.iterrows()
-        for col in ("SS", "df", "MS", "F", "Prob>F")
-        if not np.isnan(r[col])
-    ]
+    records = anova_records(table)
     for row, frame in (
         ("order_all", trials),
         ("order_wizard", ranked[ranked["condition"] == "wizard"]),

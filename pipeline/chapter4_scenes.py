@@ -10,11 +10,13 @@ Tracking dropouts are bridged by holding the last tracked wrist position.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from dnf_core.policies import Scenes
+from pipeline.motion_schema import TABLES, read_motion_logs
 from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
 
 
@@ -99,3 +101,25 @@ def build_scenes(
         index.append((group, trial, agent))
     scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels, partner)
     return scenes, TrialIndex(pd.DataFrame(index, columns=["group", "trial", "agent"]))
+
+
+def load_scenes(
+    fit_input: Path,
+    logs_dir: Path,
+    condition: str,
+    grid: Grid,
+    shortlist: bool = False,
+    with_partner: bool = False,
+) -> tuple[Scenes, TrialIndex]:
+    """The scenes of one condition from a fit_input file and its experiment's logs."""
+    logs = read_motion_logs({n: Path(logs_dir) / f"{n}.parquet" for n in TABLES})
+    samples = pd.read_parquet(fit_input)
+    samples = samples[samples["condition"] == condition]
+    return build_scenes(
+        samples,
+        logs["blocks"],
+        logs["picks"],
+        grid,
+        shortlist=shortlist,
+        with_partner=with_partner,
+    )

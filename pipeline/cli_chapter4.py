@@ -32,7 +32,7 @@ from pipeline.chapter4_fit import (
     replay_frame,
     split_groups,
 )
-from pipeline.chapter4_scenes import Grid, TrialIndex, build_scenes
+from pipeline.chapter4_scenes import Grid, TrialIndex, load_scenes
 from pipeline.chapter4_tables import (
     NEGOTIATION_CONDITIONS,
     demographics_correlations,
@@ -79,16 +79,8 @@ class _Job:
 def _prepare(args, condition: str, shortlist: bool, negotiation: bool) -> _Job:
     config = yaml.safe_load(Path(args.config).read_text())
     section = config["chapter4"]
-    logs = read_motion_logs({n: Path(args.logs) / f"{n}.parquet" for n in TABLES})
-    samples = pd.read_parquet(args.fit_input)
-    samples = samples[samples["condition"] == condition]
-    scenes, index = build_scenes(
-        samples,
-        logs["blocks"],
-        logs["picks"],
-        Grid(section["grid_cell_m"]),
-        shortlist=shortlist,
-        with_partner=negotiation,
+    scenes, index = load_scenes(
+        args.fit_input, args.logs, condition, Grid(section["grid_cell_m"]), shortlist, negotiation
     )
     groups = index.frame["group"].unique().tolist()
     split = split_groups(groups, config["seed"], section["train_share"])

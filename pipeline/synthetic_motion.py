@@ -243,20 +243,21 @@ class _Trial:
         hand = self.hands[agent]
         hand.move_to(t, hand.rest[:2], REST_HEIGHT_M)
 
+    def take_turn(self, agent: str, t: float) -> float:
+        """After a decision latency, choose by the policy, reach, grasp and place; return
+        when the hand is free again."""
+        t += self.latency()
+        available = list(self.scene.remaining)
+        hand = self.hands[agent].xy(t)
+        block = _choose(
+            self.condition, self.scene, available, hand, self.adherence[agent], self.rng
+        )
+        return self.grasp_and_place(agent, block, self.reach(agent, t, block, available))
+
     def run_alone(self, agent: str = "p1") -> int:
         t = 0.0
         for _ in range(len(self.segments)):
-            t += self.latency()
-            available = list(self.scene.remaining)
-            block = _choose(
-                self.condition,
-                self.scene,
-                available,
-                self.hands[agent].xy(t),
-                self.adherence[agent],
-                self.rng,
-            )
-            t = self.grasp_and_place(agent, block, self.reach(agent, t, block, available))
+            t = self.take_turn(agent, t)
         self.go_home(agent, t + self.latency())
         return 0
 
@@ -265,17 +266,7 @@ class _Trial:
         agent = AGENTS[int(self.rng.integers(2))]
         t = 0.0
         for _ in range(len(self.segments)):
-            t += self.latency()
-            available = list(self.scene.remaining)
-            block = _choose(
-                self.condition,
-                self.scene,
-                available,
-                self.hands[agent].xy(t),
-                self.adherence[agent],
-                self.rng,
-            )
-            t = self.grasp_and_place(agent, block, self.reach(agent, t, block, available))
+            t = self.take_turn(agent, t)
             agent = AGENTS[1 - AGENTS.index(agent)]
         for a in AGENTS:
             self.go_home(a, max(t, self.hands[a].free_at) + self.latency())

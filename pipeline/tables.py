@@ -118,6 +118,17 @@ def descriptives(
     return BuiltTable(pd.DataFrame(rows), _long(records), notes)
 
 
+def anova_records(table: pd.DataFrame) -> list[tuple[str, str, float]]:
+    """(source, column, value) of a MATLAB anova1 table, Prob>F keyed as p."""
+    keys = {"Prob>F": "p"}
+    return [
+        (r["Source"], keys.get(col, col), float(r[col]))
+        for _, r in table.iterrows()
+        for col in ("SS", "df", "MS", "F", "Prob>F")
+        if not np.isnan(r[col])
+    ]
+
+
 def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: float) -> BuiltTable:
     """Tables A.1-A.16: MATLAB ``anova1`` table of one measure, conditions as groups."""
     (measure,) = items
@@ -125,13 +136,7 @@ def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: floa
     groups = {c: wide[c].to_numpy() for c in wide.columns}
     table = anova1(groups).to_frame()
     tukey = tukey_kramer(groups, alpha=alpha).table.iloc[0]
-    keys = {"Prob>F": "p"}
-    records = [
-        (r["Source"], keys.get(col, col), float(r[col]))
-        for _, r in table.iterrows()
-        for col in ("SS", "df", "MS", "F", "Prob>F")
-        if not np.isnan(r[col])
-    ]
+    records = anova_records(table)
     display = table.copy()
     for col in ("SS", "MS", "F", "Prob>F"):
         display[col] = [("" if np.isnan(v) else f"{v:.6g}") for v in table[col]]
