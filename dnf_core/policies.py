@@ -7,7 +7,8 @@ whose cell carries the highest supra-threshold activation, or no decision.
 
 - Distance policy (4.5.1): stimuli at every block on the table and at the wrist (width s_w).
 - Policy integrator (4.5.3): the same field, but only the blocks on the colour policy's
-  shortlist are stimulated, so the distance rule chooses among them.
+  shortlist (the colour `dnf_core.colour_policy` selects) are stimulated, so the distance
+  rule chooses among them.
 - Negotiation layer (4.5.4): the own field and a field simulating the partner (fed the
   partner's wrist), each with the lateral kernel of Eq 4.2, coupled both ways through the
   kernel's inhibitory part (c_i, s_i, c_gi): where the partner's simulated decision forms

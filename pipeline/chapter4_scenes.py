@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from dnf_core.colour_policy import demonstrate, select_colours
 from dnf_core.policies import Scenes
 from pipeline.motion_schema import TABLES, read_motion_logs
 from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
@@ -42,12 +43,19 @@ class Grid:
         return np.stack([row, col], axis=-1)
 
 
+COLOUR_INDEX = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
+
+
 def colour_shortlist(on_table: np.ndarray) -> np.ndarray:
-    """The Colour policy's output (Section 4.5.2): of the blocks on the table, those of the
-    first colour in the order that still has any. on_table (..., K) -> (..., K)."""
-    colour_of = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
-    rank = np.where(on_table, colour_of, len(COLOUR_ORDER))
-    return on_table & (colour_of == rank.min(axis=-1, keepdims=True))
+    """The policy integrator's shortlist (Section 4.5.3): the blocks on the table of the
+    colour the Colour policy's field selects (dnf_core.colour_policy), its memory trace
+    demonstrated the task's colour order. on_table (T, S, K) -> (T, S, K)."""
+    colours = np.stack(
+        [on_table[..., COLOUR_INDEX == c].any(axis=-1) for c in range(len(COLOUR_ORDER))], axis=-1
+    )
+    trace = demonstrate(list(range(len(COLOUR_ORDER))), len(COLOUR_ORDER))
+    selected = select_colours(trace, colours)
+    return on_table & (COLOUR_INDEX[None, None, :] == selected[..., None])
 
 
 @dataclass(frozen=True)
@@ -89,7 +97,7 @@ def build_scenes(
         xy = pd.DataFrame(xy_all[rows]).ffill().bfill().fillna(0.0).to_numpy()
         m = len(rows)
         on_table = t_all[rows][:, None] < t_grasp[None, :]
-        present[row, :m] = colour_shortlist(on_table) if shortlist else on_table
+        present[row, :m] = on_table
         wrist[row, :m] = grid.cells(xy[:, 0], xy[:, 1])
         if with_partner:
             other = keys[(group, trial, "p2" if agent == "p1" else "p1")]
@@ -99,6 +107,8 @@ def build_scenes(
         valid[row, :m] = True
         labels[row, :m] = label_all[rows]
         index.append((group, trial, agent))
+    if shortlist:
+        present = colour_shortlist(present)
     scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels, partner)
     return scenes, TrialIndex(pd.DataFrame(index, columns=["group", "trial", "agent"]))
 

@@ -14,7 +14,7 @@ from pipeline.chapter4_fit import (
 from pipeline.chapter4_scenes import Grid, build_scenes, colour_shortlist
 from pipeline.motion_derive import downsample, next_block_labels
 from pipeline.synthetic_motion import MotionSettings, simulate_motion
-from pipeline.task_geometry import TABLE_SIZE_M
+from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
 
 
 @pytest.fixture(scope="module")
@@ -37,18 +37,43 @@ def test_grid_maps_the_table_corners_to_the_outer_cells():
     assert np.allclose(corners, [[0, 0], [26, 39]])
 
 
-def test_colour_shortlist_keeps_the_first_colour_left():
+def rule_shortlist(on_table: np.ndarray) -> np.ndarray:
+    """The colour rule written out: the blocks of the first colour in the order left."""
+    rank = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in range(1, 8)])
+    ranked = np.where(on_table, rank, 99)
+    return on_table & (rank == ranked.min(axis=-1, keepdims=True))
+
+
+def test_colour_field_keeps_the_first_colour_left():
     # blocks 1-2 blue, 3 black, 4-5 red, 6-7 green
     on_table = np.array(
         [
-            [True, False, True, True, True, True, True],
-            [False, False, False, True, False, True, True],
+            [
+                [True, False, True, True, True, True, True],
+                [False, False, False, True, False, True, True],
+            ]
         ]
     )
-    assert colour_shortlist(on_table).tolist() == [
+    assert colour_shortlist(on_table)[0].tolist() == [
         [True, False, False, False, False, False, False],
         [False, False, False, True, False, False, False],
     ]
+
+
+def test_colour_field_agrees_with_the_colour_rule_on_real_trials(individual):
+    """Over every sample of the colour_distance trials, the field's shortlist is the rule's
+    except right after the last block of a colour goes (the field needs a sample to move)."""
+    logs, samples = individual
+    colour = samples[samples["condition"] == "colour_distance"]
+    plain, _ = build_scenes(colour, logs["blocks"], logs["picks"], Grid(0.03))
+    listed, _ = build_scenes(colour, logs["blocks"], logs["picks"], Grid(0.03), shortlist=True)
+    rule = rule_shortlist(plain.present)
+    valid = plain.valid
+    agree = (listed.present == rule).all(axis=-1)[valid]
+    assert agree.mean() > 0.9
+    # where they differ, the field has simply not chosen yet: it never picks a wrong colour
+    wrong = (listed.present & ~rule).any(axis=-1)[valid]
+    assert not wrong.any()
 
 
 def test_scenes_carry_the_labels_and_the_blocks_on_the_table(individual):
