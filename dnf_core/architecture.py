@@ -42,5 +42,14 @@ class Architecture:
                     f"{by_name[c.target].shape} differ"
                 )
 
+    @classmethod
+    def from_links(
+        cls, elements: Sequence[Element], links: Sequence[tuple[str, str]]
+    ) -> Architecture:
+        """An architecture whose connections are (source, target) pairs of outputs."""
+        return cls(
+            elements=elements, connections=[Connection(source=a, target=b) for a, b in links]
+        )
+
     def inputs_of(self, name: str) -> list[Connection]:
         return [c for c in self.connections if c.target == name]

@@ -23,8 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dnf_core.architecture import Architecture, Connection
+from dnf_core.architecture import Architecture
 from dnf_core.elements import GaussStimulus, MemoryTrace, MixtureKernel, NeuralField
+from dnf_core.policies import SampleClock
 from dnf_core.readout import NO_DECISION, activation_at, best_candidate
 from dnf_core.simulation import Simulation
 
@@ -62,6 +63,18 @@ def _field(s: ColourFieldSettings) -> list:
     ]
 
 
+def _colour_input(name: str, n_colours: int, amplitude, s: ColourFieldSettings) -> GaussStimulus:
+    """A bump at each colour site, amplitudes (T, C) from a function of the step."""
+    return GaussStimulus(
+        name=name,
+        shape=(s.cells,),
+        positions=s.sites(n_colours),
+        sigma=s.input_sigma,
+        amplitude=amplitude,
+        circular=False,
+    )
+
+
 def demonstrate(
     order: list[int], n_colours: int, s: ColourFieldSettings = ColourFieldSettings()
 ) -> np.ndarray:
@@ -76,25 +89,14 @@ def demonstrate(
         return shown
 
     elements = [
-        GaussStimulus(
-            name="shown",
-            shape=(s.cells,),
-            positions=s.sites(n_colours),
-            sigma=s.input_sigma,
-            amplitude=amplitude,
-            circular=False,
-        ),
+        _colour_input("shown", n_colours, amplitude, s),
         *_field(s),
         MemoryTrace(
             name="memory", shape=(s.cells,), tau_build=s.build, tau_decay=s.decay, rule="smooth"
         ),
     ]
     links = [("shown", "u"), ("u", "lateral"), ("lateral", "u"), ("u", "memory")]
-    sim = Simulation(
-        Architecture(
-            elements=elements, connections=[Connection(source=a, target=b) for a, b in links]
-        )
-    )
+    sim = Simulation(Architecture.from_links(elements, links))
     sim.run(s.demo_steps * len(order))
     return sim.get("memory")[0, 0].copy()
 
@@ -105,20 +107,13 @@ def select_colours(
     """The colour the field selects per trial and sample, (T, S), from present (T, S, C)
     (which colours still have a block on the table); NO_DECISION where none is selected."""
     n_trials, n_samples, n_colours = present.shape
-    current = {"sample": 0}
+    clock = SampleClock()
 
     def amplitude(_step: int) -> np.ndarray:
-        return s.input_amplitude * present[:, current["sample"]]
+        return s.input_amplitude * present[:, clock.sample]
 
     elements = [
-        GaussStimulus(
-            name="present",
-            shape=(s.cells,),
-            positions=s.sites(n_colours),
-            sigma=s.input_sigma,
-            amplitude=amplitude,
-            circular=False,
-        ),
+        _colour_input("present", n_colours, amplitude, s),
         *_field(s),
         # the demonstrated trace, held fixed: no build-up or decay while executing
         MemoryTrace(name="memory", shape=(s.cells,), tau_build=0.0, tau_decay=0.0, rule="smooth"),
@@ -140,17 +135,12 @@ def select_colours(
         ("memory", "order"),
         ("order", "u"),
     ]
-    sim = Simulation(
-        Architecture(
-            elements=elements, connections=[Connection(source=a, target=b) for a, b in links]
-        ),
-        n_trials=n_trials,
-    )
+    sim = Simulation(Architecture.from_links(elements, links), n_trials=n_trials)
     sim.states["memory"]["output"][:] = trace
     selected = np.full((n_trials, n_samples), NO_DECISION)
     sites = np.broadcast_to(s.sites(n_colours), (n_trials, n_colours, 1))
     for sample in range(n_samples):
-        current["sample"] = sample
+        clock.sample = sample
         for _ in range(s.settle_steps):
             sim.step()
         values = activation_at(sim.get("u", "activation")[0], sites)

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dnf_core.architecture import Architecture, Connection
+from dnf_core.architecture import Architecture
 from dnf_core.elements import GaussStimulus, MixtureKernel, NeuralField
 from dnf_core.readout import NO_DECISION, activation_at, best_candidate
 from dnf_core.simulation import Simulation
@@ -203,8 +203,7 @@ def table_field(
             ("u", "to_partner"),
             ("to_partner", "v"),
         ]
-    connections = [Connection(source=a, target=b) for a, b in links]
-    return Architecture(elements=elements, connections=connections)
+    return Architecture.from_links(elements, links)
 
 
 def replay(

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER
+from pipeline.task_geometry import COLOUR_RULE_CONDITIONS, current_colour_blocks
 
 NO_BLOCK = 0
 KEYS = ["group", "trial", "agent"]
@@ -72,9 +72,8 @@ def wrist_speed(t: np.ndarray, xy: np.ndarray) -> np.ndarray:
 
 
 def _policy_blocks(condition: str, on_table: list[int]) -> list[int]:
-    if condition in ("colour", "colour_distance"):
-        current = next(c for c in COLOUR_ORDER if any(COLOUR_OF_BLOCK[b] == c for b in on_table))
-        return [b for b in on_table if COLOUR_OF_BLOCK[b] == current]
+    if condition in COLOUR_RULE_CONDITIONS:
+        return current_colour_blocks(on_table, on_table)
     return on_table
 
 

@@ -33,9 +33,10 @@ from pipeline.task_geometry import (
     BLOCK_IDS,
     BLOCK_SIZE_M,
     COLOUR_OF_BLOCK,
-    COLOUR_ORDER,
+    COLOUR_RULE_CONDITIONS,
     CONDITIONS,
     MOTION_CHARACTERS,
+    current_colour_blocks,
     initial_layout,
     placement_order,
     rest_xy,
@@ -167,11 +168,8 @@ class _Scene:
 
 def _candidates(condition: str, scene: _Scene, available: list[int]) -> list[int]:
     """Blocks the instructed policy allows now: the current colour under a colour rule."""
-    if condition in ("colour", "colour_distance"):
-        current = next(
-            c for c in COLOUR_ORDER if any(COLOUR_OF_BLOCK[b] == c for b in scene.remaining)
-        )
-        return [b for b in available if COLOUR_OF_BLOCK[b] == current]
+    if condition in COLOUR_RULE_CONDITIONS:
+        return current_colour_blocks(scene.remaining, available)
     return list(available)
 
 

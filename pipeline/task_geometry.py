@@ -57,6 +57,16 @@ SEGMENT_POSITIONS = MappingProxyType(
 )
 
 
+COLOUR_RULE_CONDITIONS: tuple[str, ...] = ("colour", "colour_distance")
+
+
+def current_colour_blocks(blocks_left: list[int], candidates: list[int]) -> list[int]:
+    """The candidates of the current colour: the first colour of the order that still has a
+    block among blocks_left (the instructed colour rule of Section 4.3)."""
+    current = next(c for c in COLOUR_ORDER if any(COLOUR_OF_BLOCK[b] == c for b in blocks_left))
+    return [b for b in candidates if COLOUR_OF_BLOCK[b] == current]
+
+
 def segment_xy(segment: str) -> np.ndarray:
     """Centre of a template segment in the table frame (m)."""
     return np.asarray(SEGMENT_POSITIONS[segment], dtype=float)
