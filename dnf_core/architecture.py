@@ -46,10 +46,15 @@ class Architecture:
     def from_links(
         cls, elements: Sequence[Element], links: Sequence[tuple[str, str]]
     ) -> Architecture:
-        """An architecture whose connections are (source, target) pairs of outputs."""
-        return cls(
-            elements=elements, connections=[Connection(source=a, target=b) for a, b in links]
-        )
+        """An architecture from (source, target) pairs; a source is an element's output,
+        or "element.component" for another of its components."""
+        connections = []
+        for source, target in links:
+            name, _, component = source.partition(".")
+            connections.append(
+                Connection(source=name, target=target, component=component or "output")
+            )
+        return cls(elements=elements, connections=connections)
 
     def inputs_of(self, name: str) -> list[Connection]:
         return [c for c in self.connections if c.target == name]

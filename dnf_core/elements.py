@@ -148,13 +148,20 @@ class GaussStimulus:
                 p / np.where(p.sum(-1, keepdims=True) > 0, p.sum(-1, keepdims=True), 1)
                 for p in profiles
             ]
+        # The profiles are small; the field-sized product is formed in the state's dtype.
+        weighted = (profiles[0] * amp[..., None]).astype(dtype)
         if ndim == 1:
-            out = np.einsum("...k,...kx->...x", amp, profiles[0])
+            out = weighted.sum(axis=-2)
+        elif ndim == 2 and weighted.shape[-2] == 1:
+            # one bump (a wrist): an outer product; einsum beats matmul's inner length 1
+            out = np.einsum(
+                "...y,...x->...yx", weighted[..., 0, :], profiles[1][..., 0, :].astype(dtype)
+            )
         elif ndim == 2:
-            out = np.matmul(np.swapaxes(profiles[0] * amp[..., None], -1, -2), profiles[1])
+            out = np.matmul(np.swapaxes(weighted, -1, -2), profiles[1].astype(dtype))
         else:
             raise ValueError("stimuli of 1 or 2 dimensions are supported")
-        return np.broadcast_to(out.astype(dtype), (*batch, *self.shape))
+        return np.broadcast_to(out.astype(dtype, copy=False), (*batch, *self.shape))
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
         if callable(self.positions) or callable(self.amplitude):
@@ -171,6 +178,10 @@ class MixtureKernel:
     x then y (LateralInteractions2D); in 1D both Gaussians share the cut-off of the wider
     one with non-zero amplitude (LateralInteractions1D). Output starts at 0. Used for
     lateral interactions and for field-to-field couplings alike.
+
+    A 2D kernel with ``split_inhibition`` also keeps its inhibitory part
+    -c_i G_i * f + c_gi sum(f) as the component ``inhibition`` (output = excitation +
+    inhibition), so a coupling that is this inhibition costs no second convolution.
     """
 
     name: str
@@ -183,8 +194,11 @@ class MixtureKernel:
     circular: bool = True
     normalized: bool = True
     cutoff: float = 5.0
+    split_inhibition: bool = False
 
     def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        if self.split_inhibition and len(self.shape) != 2:
+            raise ValueError(f"{self.name}: split_inhibition is implemented for 2D kernels")
         c_e, s_e, c_i, s_i, c_gi = (
             per_set(v, n_sets, float) for v in (self.c_e, self.s_e, self.c_i, self.s_i, self.c_gi)
         )
@@ -215,6 +229,8 @@ class MixtureKernel:
                 [axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1
             )
             state["_mx"], state["_my"] = mx.astype(dtype), my.astype(dtype)
+            if self.split_inhibition:
+                state["inhibition"] = np.zeros_like(state["output"])
         else:
             raise ValueError("kernels of 1 or 2 dimensions are supported")
         return state
@@ -231,15 +247,22 @@ class MixtureKernel:
         if out is None:
             out = np.empty_like(f)
         mx, my = state["_mx"], state["_my"]
+        inhibition = state.get("inhibition")
         # a few parameter sets at a time keep the operands in cache (about 20% faster at P=200)
         for start in range(0, n_sets, CHUNK):
             part = slice(start, start + CHUNK)
             passed = np.matmul(f[part].reshape(-1, n_trials * ny, nx), mx[part])  # (p, T*ny, 2nx)
             passed = passed.reshape(-1, n_trials, ny, 2 * nx)
             exc = np.matmul(my[part, None, :, :ny], passed[..., :nx])
-            exc += np.matmul(my[part, None, :, ny:], passed[..., nx:])
-            out[part] = exc
-        out += total
+            inh = np.matmul(my[part, None, :, ny:], passed[..., nx:])
+            if inhibition is not None:
+                np.add(inh, total[part], out=inhibition[part])
+                np.add(exc, inhibition[part], out=out[part])
+            else:
+                exc += inh
+                out[part] = exc
+        if inhibition is None:
+            out += total
         return out
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:

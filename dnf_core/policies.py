@@ -15,7 +15,8 @@ whose cell carries the highest supra-threshold activation, or no decision.
   a peak, the own field is inhibited. Our reading of "the interaction kernel ... of two
   DNFs ... is adjusted": the nine parameters keep their names and meaning, and the
   coupling reuses the inhibition, which is what the thesis says differs between serial
-  (more global) and parallel (more local inhibition) dyads.
+  (more global) and parallel (more local inhibition) dyads. Each coupling is then the
+  source field's own lateral inhibition: one convolution serves both.
 
 Every parameter is a (P,) array, one entry per parameter set (a GA population), and all
 trials run together: one call replays P x T trials.
@@ -129,16 +130,17 @@ def _wrist_stimulus(name, wrists, params, scenes, clock, stimuli) -> GaussStimul
     )
 
 
-def _kernel(name: str, shape, params, excitation: bool = True) -> MixtureKernel:
+def _kernel(name: str, shape, params, split_inhibition: bool = False) -> MixtureKernel:
     return MixtureKernel(
         name=name,
         shape=shape,
-        c_e=params["c_e"] if excitation else 0.0,
+        c_e=params["c_e"],
         s_e=params["s_e"],
         c_i=params["c_i"],
         s_i=params["s_i"],
         c_gi=params["c_gi"],
         circular=False,
+        split_inhibition=split_inhibition,
     )
 
 
@@ -184,10 +186,8 @@ def table_field(
             partner,
             field("u"),
             field("v"),
-            _kernel("lateral", scenes.shape, params),
-            _kernel("partner_lateral", scenes.shape, params),
-            _kernel("from_partner", scenes.shape, params, excitation=False),
-            _kernel("to_partner", scenes.shape, params, excitation=False),
+            _kernel("lateral", scenes.shape, params, split_inhibition=True),
+            _kernel("partner_lateral", scenes.shape, params, split_inhibition=True),
         ]
         links = [
             ("blocks", "u"),
@@ -198,10 +198,8 @@ def table_field(
             ("lateral", "u"),
             ("v", "partner_lateral"),
             ("partner_lateral", "v"),
-            ("v", "from_partner"),
-            ("from_partner", "u"),
-            ("u", "to_partner"),
-            ("to_partner", "v"),
+            ("partner_lateral.inhibition", "u"),
+            ("lateral.inhibition", "v"),
         ]
     return Architecture.from_links(elements, links)
 

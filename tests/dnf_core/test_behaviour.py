@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.signal import convolve2d
 
 from dnf_core import (
     NO_DECISION,
@@ -19,6 +20,7 @@ from dnf_core import (
     best_candidate,
     gauss_taps,
 )
+from dnf_core.kernels import kernel_range
 
 SHAPE = (100,)
 
@@ -241,3 +243,48 @@ def test_sharded_simulation_equals_one_simulation():
     got = sharded.run(30, record=["u.activation"], every=10)["u.activation"]
     np.testing.assert_array_equal(got, expected)
     np.testing.assert_array_equal(sharded.get("u", "activation"), whole.get("u", "activation"))
+
+
+def _reference_convolution(f: np.ndarray, sigma: float, amplitude: float) -> np.ndarray:
+    """Zero-padded 2D convolution with a separable normalised truncated Gaussian (scipy)."""
+    taps = []
+    for size in f.shape:
+        (reach,), _ = kernel_range(np.array([sigma]), 5.0, size, circular=False)
+        taps.append(gauss_taps(sigma, reach, reach, normalized=True))
+    return amplitude * convolve2d(f, np.outer(*taps), mode="same")
+
+
+def test_split_inhibition_is_the_kernels_inhibitory_part():
+    shape, (c_e, s_e, c_i, s_i, c_gi) = (12, 17), (8.0, 1.5, 5.0, 4.0, -0.3)
+    kernel = MixtureKernel(
+        name="k",
+        shape=shape,
+        c_e=c_e,
+        s_e=s_e,
+        c_i=c_i,
+        s_i=s_i,
+        c_gi=c_gi,
+        circular=False,
+        split_inhibition=True,
+    )
+    state = kernel.init(1, 1, np.float64)
+    f = np.random.default_rng(4).random((1, 1, *shape))
+    kernel.step(state, [f], 1, 1.0)
+    inhibition = _reference_convolution(f[0, 0], s_i, -c_i) + c_gi * f.sum()
+    np.testing.assert_allclose(state["inhibition"][0, 0], inhibition, atol=1e-12)
+    excitation = _reference_convolution(f[0, 0], s_e, c_e)
+    np.testing.assert_allclose(state["output"][0, 0], excitation + inhibition, atol=1e-12)
+
+
+def test_a_link_can_carry_another_component():
+    shape = (5, 6)
+    arch = Architecture.from_links(
+        [
+            NeuralField(name="u", shape=shape, tau=10, h=-5, beta=4),
+            MixtureKernel(name="k", shape=shape, c_e=1, s_e=1, c_i=1, s_i=2, split_inhibition=True),
+            NeuralField(name="v", shape=shape, tau=10, h=-5, beta=4),
+        ],
+        [("u", "k"), ("k.inhibition", "v")],
+    )
+    (link,) = arch.inputs_of("v")
+    assert (link.source, link.component) == ("k", "inhibition")

@@ -3,11 +3,13 @@
 import numpy as np
 import pytest
 
+from dnf_core import Architecture, GaussStimulus, MixtureKernel, NeuralField, Simulation
 from dnf_core.policies import (
     NO_BLOCK,
     Scenes,
     accuracy_per_trial,
     error_rate,
+    record_activation,
     replay,
     replay_error,
 )
@@ -146,3 +148,63 @@ def test_bucketed_error_equals_the_padded_replay():
     padded = error_rate(replay(params, scenes), scenes)
     for buckets in (1, 2, 5):
         assert np.allclose(replay_error(params, scenes, buckets), padded)
+
+
+def test_negotiation_coupling_is_a_separate_inhibitory_kernel_computed_once():
+    """The layer written out with two coupling kernels of their own (c_e = 0) gives the
+    same fields as the shared-inhibition architecture of dnf_core.policies."""
+    own, partner = np.array([12.0, 22.0]), np.array([6.0, 24.0])
+    steps, p = 25, {k: v[0] for k, v in NEGOTIATING.items()}
+    blocks = np.array([[10, 5], [10, 15], [10, 25]], float)
+
+    def stimulus(name, positions, sigma):
+        return GaussStimulus(
+            name=name, shape=SHAPE, positions=positions, sigma=sigma, amplitude=3.0, circular=False
+        )
+
+    def kernel(name, c_e):
+        return MixtureKernel(
+            name=name,
+            shape=SHAPE,
+            c_e=c_e,
+            s_e=p["s_e"],
+            c_i=p["c_i"],
+            s_i=p["s_i"],
+            c_gi=p["c_gi"],
+            circular=False,
+        )
+
+    fields = [
+        NeuralField(name=n, shape=SHAPE, tau=p["tau"], h=p["h"], beta=p["beta"]) for n in "uv"
+    ]
+    written_out = Architecture.from_links(
+        [
+            stimulus("blocks", blocks, 1.0),
+            stimulus("wrist", own[None], p["s_w"]),
+            stimulus("partner_wrist", partner[None], p["s_w"]),
+            *fields,
+            kernel("lateral", p["c_e"]),
+            kernel("partner_lateral", p["c_e"]),
+            kernel("from_partner", 0.0),
+            kernel("to_partner", 0.0),
+        ],
+        [
+            ("blocks", "u"),
+            ("wrist", "u"),
+            ("blocks", "v"),
+            ("partner_wrist", "v"),
+            ("u", "lateral"),
+            ("lateral", "u"),
+            ("v", "partner_lateral"),
+            ("partner_lateral", "v"),
+            ("v", "from_partner"),
+            ("from_partner", "u"),
+            ("u", "to_partner"),
+            ("to_partner", "v"),
+        ],
+    )
+    expected = Simulation(written_out).run(steps, ["u.activation", "v.activation"])
+    scenes = dyad(np.tile(own, (steps, 1)), np.tile(partner, (steps, 1)), samples=steps)
+    got = record_activation(NEGOTIATING, scenes, list(range(steps)), negotiation=True)
+    np.testing.assert_allclose(got["u"][:, 0], expected["u.activation"][:, 0, 0], atol=1e-9)
+    np.testing.assert_allclose(got["v"][:, 0], expected["v.activation"][:, 0, 0], atol=1e-9)
