@@ -4,8 +4,8 @@ On the synthetic individual Distance-condition training trials (10 participants 
 downsampled x15) of the main config: one population of random parameter sets scored
 (a) padded to the longest trial, one call (the baseline), (b) in length buckets, (c) in
 buckets on two threads as the fitter does. Then the negotiation layer (two coupled fields)
-on the dyadic Distance training trials. Needs `make reproduce` (or the fit_input targets)
-to have written results/motion/*/fit_input.parquet.
+on the dyadic Distance trials it trains on (Section 4.6's style-balanced few). Needs
+`make reproduce` (or the fit_input targets) to have written results/motion/*/fit_input.parquet.
 
     .venv/bin/python -m benchmarks.bench_policy_fit [--population 200]
 """
@@ -22,7 +22,13 @@ import yaml
 from threadpoolctl import threadpool_limits
 
 from dnf_core.policies import PARAMETERS, error_rate, replay, replay_error
-from pipeline.chapter4_fit import BOUNDS, as_params, split_groups
+from pipeline.chapter4_fit import (
+    BOUNDS,
+    as_params,
+    negotiation_training,
+    split_groups,
+    trial_rows,
+)
 from pipeline.chapter4_scenes import Grid, load_scenes
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,11 +41,13 @@ def training_scenes(
     condition: str = "distance",
     shortlist: bool = False,
 ):
-    """The training trials of one condition, as the fit sees them (the default config)."""
+    """The training trials of one condition, as the fit sees them (the default config;
+    for the negotiation layer, Section 4.6's style-balanced few trials)."""
     section = config["chapter4"]
+    logs = ROOT / f"data/raw/synthetic/motion/{experiment}"
     scenes, index = load_scenes(
         ROOT / f"results/motion/{experiment}/fit_input.parquet",
-        ROOT / f"data/raw/synthetic/motion/{experiment}",
+        logs,
         condition,
         Grid(section["grid_cell_m"]),
         shortlist,
@@ -48,6 +56,11 @@ def training_scenes(
     split = split_groups(
         index.frame["group"].unique().tolist(), config["seed"], section["train_share"]
     )
+    chosen = (
+        negotiation_training(index, split, logs, section, config["seed"]) if negotiation else None
+    )
+    if chosen is not None:
+        return scenes.subset(trial_rows(index, chosen))
     return scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
 
 

@@ -34,6 +34,9 @@ chapter4:
   grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
   train_share: 0.667                   # Section 4.6: two thirds of the participants train
   substeps: 1                          # field steps per downsampled sample
+  # Section 4.6: the negotiation layer trains on 3 trials of mainly serial and 3 of mainly
+  # parallel (training) dyads; null trains on every trial of the training dyads.
+  negotiation_training: {serial: 3, parallel: 3}
 
 analysis:
   alpha: 0.05

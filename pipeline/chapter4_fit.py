@@ -15,6 +15,7 @@ import dataclasses
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -23,6 +24,8 @@ from threadpoolctl import threadpool_limits
 from dnf_core.genetic import GASettings, GAState, fit
 from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, replay_error
 from pipeline.chapter4_scenes import TrialIndex
+from pipeline.motion_schema import TABLES, read_motion_logs
+from pipeline.motion_summary import dyad_styles, dyad_trial_interaction
 
 # Search box of each parameter (field cells for widths, steps for tau). The thesis does not
 # give its bounds; these keep a 27 x 40 field able to form one peak per block.
@@ -44,6 +47,59 @@ def split_groups(groups: list[str], seed: int, train_share: float) -> dict[str, 
     order = np.random.default_rng(seed).permutation(sorted(groups))
     n_train = int(round(train_share * len(order)))
     return {g: ("train" if k < n_train else "test") for k, g in enumerate(order)}
+
+
+def style_balanced_trials(
+    frame: pd.DataFrame,
+    split: dict[str, str],
+    styles: pd.Series,
+    per_style: dict[str, int],
+    seed: int,
+) -> pd.DataFrame:
+    """Section 4.6's negotiation training set: per_style[style] trials of training dyads
+    acting mainly in that style ("3 trials with participants having mainly serial actions
+    and 3 ... parallel"), drawn at random, seeded. A style with too few trials lends its
+    shortfall to the other. Returns the chosen trials: group, trial, style."""
+    trials = frame.loc[frame["group"].map(split) == "train", ["group", "trial"]]
+    trials = trials.drop_duplicates().sort_values(["group", "trial"], ignore_index=True)
+    trials["style"] = trials["group"].map(styles)
+    if trials["style"].isna().any():
+        missing = sorted(trials.loc[trials["style"].isna(), "group"].unique())
+        raise ValueError(f"no serial/parallel style for training dyads {missing}")
+    rng = np.random.default_rng(seed)
+    shuffled = {
+        style: trials[trials["style"] == style].iloc[rng.permutation(n)]
+        for style, n in trials["style"].value_counts().sort_index().items()
+    }
+    wanted = {style: min(n, len(shuffled.get(style, ()))) for style, n in per_style.items()}
+    spare = sum(per_style.values()) - sum(wanted.values())
+    for style in sorted(wanted):  # shortfalls filled from the other style's remaining trials
+        extra = min(spare, len(shuffled.get(style, ())) - wanted[style])
+        wanted[style] += extra
+        spare -= extra
+    chosen = [shuffled[s].iloc[:n] for s, n in sorted(wanted.items()) if n]
+    return pd.concat(chosen, ignore_index=True) if chosen else trials.iloc[:0]
+
+
+def negotiation_training(
+    index: TrialIndex, split: dict[str, str], logs_dir: Path, section: dict, seed: int
+) -> pd.DataFrame | None:
+    """The trials the negotiation layer trains on: with section["negotiation_training"]
+    = {serial: n, parallel: m}, Section 4.6's style-balanced few (styles measured from the
+    dyadic logs' wrists); None (null) for every trial of the training dyads."""
+    per_style = section["negotiation_training"]
+    if per_style is None:
+        return None
+    logs = read_motion_logs({n: Path(logs_dir) / f"{n}.parquet" for n in TABLES})
+    samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
+    styles = dyad_styles(dyad_trial_interaction(samples, logs["blocks"], logs["picks"]))
+    return style_balanced_trials(index.frame, split, styles, per_style, seed)
+
+
+def trial_rows(index: TrialIndex, trials: pd.DataFrame) -> np.ndarray:
+    """Rows of a Scenes batch (every agent) whose (group, trial) is among trials."""
+    keys = pd.MultiIndex.from_frame(index.frame[["group", "trial"]])
+    return np.flatnonzero(keys.isin(pd.MultiIndex.from_frame(trials[["group", "trial"]])))
 
 
 def as_params(vectors: np.ndarray) -> dict[str, np.ndarray]:

@@ -28,9 +28,11 @@ from pipeline.chapter4_fit import (
     fit_policy,
     most_frequent_block,
     nearest_block,
+    negotiation_training,
     per_group_accuracy,
     replay_frame,
     split_groups,
+    trial_rows,
 )
 from pipeline.chapter4_scenes import Grid, TrialIndex, load_scenes
 from pipeline.chapter4_tables import (
@@ -91,9 +93,11 @@ def _prepare(args, condition: str, shortlist: bool, negotiation: bool) -> _Job:
     return _Job(config, scenes, index, split, settings)
 
 
-def _fit(job: _Job, args, name: str) -> tuple[GAState, np.ndarray]:
-    """Run (or resume) the GA on the training groups; the best set's predictions on all."""
-    train = np.flatnonzero(job.index.frame["group"].map(job.split) == "train")
+def _fit(job: _Job, args, name: str, train: np.ndarray | None = None) -> tuple[GAState, np.ndarray]:
+    """Run (or resume) the GA on the training rows (default: every trial of the training
+    groups); the best set's predictions on all."""
+    if train is None:
+        train = np.flatnonzero(job.index.frame["group"].map(job.split) == "train")
     key = {
         "name": name,
         "ga": dataclasses.asdict(job.settings.ga),
@@ -178,9 +182,15 @@ def _fit_negotiation(args: argparse.Namespace) -> None:
     individual = json.loads(Path(args.individual_fit).read_text())
     alone = {k: np.array([v]) for k, v in individual["parameters"].items()}
     without = replay(alone, job.scenes, job.settings.substeps, job.settings.stimuli)[0]
-    state, predictions = _fit(job, args, f"negotiation {args.condition}")
+    chosen = negotiation_training(
+        job.index, job.split, Path(args.logs), job.config["chapter4"], job.config["seed"]
+    )
+    rows = None if chosen is None else trial_rows(job.index, chosen)
+    state, predictions = _fit(job, args, f"negotiation {args.condition}", rows)
     result = _result(f"negotiation_{args.condition}", job, state)
     result["individual_model"] = individual["model"]
+    if chosen is not None:
+        result["training_trials"] = chosen.to_dict(orient="records")
     result["accuracy"] = {
         "with": accuracy_summary(predictions, job.scenes, job.index, job.split),
         "without": accuracy_summary(without, job.scenes, job.index, job.split),

@@ -97,6 +97,13 @@ def dyad_trial_interaction(
     return pd.DataFrame(rows)
 
 
+def dyad_styles(interaction: pd.DataFrame) -> pd.Series:
+    """'parallel' or 'serial' per dyad (index group): parallel when the mean both-moving
+    share of its trials (from dyad_trial_interaction) exceeds PARALLEL_SHARE."""
+    share = interaction.groupby("group")["both_moving"].mean()
+    return pd.Series(np.where(share > PARALLEL_SHARE, "parallel", "serial"), index=share.index)
+
+
 def _mean_sd(values: pd.Series, decimals: int) -> str:
     return f"{values.mean():.{decimals}f} ({values.std(ddof=1):.{decimals}f})"
 
@@ -133,7 +140,7 @@ def cohort_summary(logs: dict[str, dict[str, pd.DataFrame]]) -> BuiltTable:
                     _mean_sd(per_dyad["conflicts"], 2) if len(per_dyad) else "-"
                 ),
                 "Parallel dyads (%)": (
-                    f"{100 * (per_dyad['both_moving'] > PARALLEL_SHARE).mean():.0f}"
+                    f"{100 * (dyad_styles(dyads) == 'parallel').mean():.0f}"
                     if len(per_dyad)
                     else "-"
                 ),

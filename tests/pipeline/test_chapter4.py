@@ -10,8 +10,10 @@ from pipeline.chapter4_fit import (
     nearest_block,
     per_group_accuracy,
     split_groups,
+    style_balanced_trials,
+    trial_rows,
 )
-from pipeline.chapter4_scenes import Grid, build_scenes, colour_shortlist
+from pipeline.chapter4_scenes import Grid, TrialIndex, build_scenes, colour_shortlist
 from pipeline.motion_derive import downsample, next_block_labels
 from pipeline.synthetic_motion import MotionSettings, simulate_motion
 from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
@@ -118,3 +120,40 @@ def test_baselines_on_a_known_scene(individual):
     accuracy = per_group_accuracy(scenes.labels.copy(), scenes, index)
     assert np.allclose(accuracy, 100.0)
     assert isinstance(accuracy, pd.Series) and len(accuracy) == index.frame["group"].nunique()
+
+
+def _dyad_rows(groups: dict[str, str], trials: int = 8) -> tuple[pd.DataFrame, pd.Series]:
+    rows = [(g, t, a) for g in groups for t in range(1, trials + 1) for a in ("p1", "p2")]
+    return pd.DataFrame(rows, columns=["group", "trial", "agent"]), pd.Series(groups)
+
+
+def test_negotiation_trains_on_three_serial_and_three_parallel_training_trials():
+    styles = {"d1": "serial", "d2": "serial", "d3": "parallel", "d4": "parallel", "d5": "serial"}
+    frame, style = _dyad_rows(styles)
+    split = {"d1": "train", "d2": "train", "d3": "train", "d4": "test", "d5": "test"}
+    chosen = style_balanced_trials(frame, split, style, {"serial": 3, "parallel": 3}, seed=5)
+    assert chosen["style"].value_counts().to_dict() == {"serial": 3, "parallel": 3}
+    assert set(chosen["group"]) <= {"d1", "d2", "d3"}  # training dyads only
+    assert not chosen.duplicated(["group", "trial"]).any()
+    assert (chosen["style"] == chosen["group"].map(styles)).all()
+    again = style_balanced_trials(frame, split, style, {"serial": 3, "parallel": 3}, seed=5)
+    pd.testing.assert_frame_equal(chosen, again)
+    other = style_balanced_trials(frame, split, style, {"serial": 3, "parallel": 3}, seed=6)
+    assert not chosen.equals(other)
+
+
+def test_a_style_without_enough_trials_lends_its_share_to_the_other():
+    frame, style = _dyad_rows({"d1": "serial", "d2": "serial", "d3": "parallel"}, trials=2)
+    split = dict.fromkeys(["d1", "d2", "d3"], "train")
+    chosen = style_balanced_trials(frame, split, style, {"serial": 3, "parallel": 3}, seed=0)
+    assert chosen["style"].value_counts().to_dict() == {"serial": 4, "parallel": 2}
+    everything = style_balanced_trials(frame, split, style, {"serial": 9, "parallel": 9}, seed=0)
+    assert len(everything) == 6
+
+
+def test_trial_rows_take_both_agents_of_a_chosen_trial():
+    frame, _ = _dyad_rows({"d1": "serial", "d2": "parallel"}, trials=3)
+    chosen = pd.DataFrame({"group": ["d2"], "trial": [3]})
+    rows = trial_rows(TrialIndex(frame), chosen)
+    assert frame.iloc[rows][["group", "trial"]].drop_duplicates().values.tolist() == [["d2", 3]]
+    assert sorted(frame.iloc[rows]["agent"]) == ["p1", "p2"]

@@ -6,7 +6,7 @@ import pytest
 from pipeline.constants import SEGMENTS_OF_CHARACTER
 from pipeline.motion_derive import downsample, pick_decisions
 from pipeline.motion_schema import TABLES, read_motion_logs, write_parquet
-from pipeline.motion_summary import PARALLEL_SHARE, dyad_trial_interaction
+from pipeline.motion_summary import dyad_styles, dyad_trial_interaction
 from pipeline.synthetic_motion import MotionSettings, simulate_motion
 from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, placement_order
 
@@ -79,10 +79,10 @@ def test_distance_adherence_is_recovered_from_the_logs(adherence):
 def test_serial_and_parallel_dyads_are_told_apart_from_the_wrists():
     logs = simulate_motion("dyadic", 2, MotionSettings(dyads_per_condition=4))
     measured = dyad_trial_interaction(logs["samples"], logs["blocks"], logs["picks"])
-    per_dyad = measured.groupby("group")["both_moving"].mean() > PARALLEL_SHARE
-    truth = logs["truth"].groupby("group")["style"].first() == "parallel"
-    assert truth.any() and (~truth).any()
-    assert (per_dyad == truth.loc[per_dyad.index]).all()
+    styles = dyad_styles(measured)
+    truth = logs["truth"].groupby("group")["style"].first()
+    assert set(truth) == {"serial", "parallel"}
+    assert (styles == truth.loc[styles.index]).all()
 
 
 def test_same_seed_same_bytes_other_seed_other_bytes(tmp_path):
