@@ -3,7 +3,9 @@
 Table 4.1 puts the thesis's printed accuracies beside ours and two baselines scored on
 the same participants; Tables 4.2 and 4.3 have no body in the thesis text, so there is
 nothing to set beside them but the text's own remarks (the 26% gain for Colour); the
-Section 4.9 correlations stand beside the printed ones.
+Section 4.9 correlations stand beside the printed ones. The printed numbers are read from
+data/reported/thesis_numbers.csv (tables 4.1, 4.9, text_4.11), the ledger's one source;
+each table's values are keyed like those rows so the ledger can set them side by side.
 """
 
 from __future__ import annotations
@@ -16,11 +18,6 @@ from scipy import stats
 from dnf_core.policies import PARAMETERS
 from pipeline.tables import BuiltTable
 
-# Table 4.1 as printed: (mean %, SD) per model and set.
-THESIS_TABLE_4_1 = {
-    "distance": {"train": (89.52, 3.72), "test": (84.69, 4.28)},
-    "colour_distance": {"train": (86.7, 2.94), "test": (86.26, 3.08)},
-}
 MODEL_LABELS = {"distance": "Distance", "colour_distance": "Colour and Distance"}
 ROWS = {
     "model": "DNF model",
@@ -30,15 +27,25 @@ ROWS = {
 SETS = {"train": "Training set", "test": "Test set"}
 
 
-def table_4_1(fits: Mapping[str, dict]) -> BuiltTable:
+def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> str:
+    """A number as the thesis prints it ("-" when the reported numbers lack it)."""
+    hit = reported[
+        (reported["table"] == table) & (reported["row"] == row) & (reported["column"] == column)
+    ]
+    return hit["printed"].iloc[0] if len(hit) else "-"
+
+
+def table_4_1(fits: Mapping[str, dict], reported: pd.DataFrame) -> BuiltTable:
     """Rows: (source, set); per model, accuracy mean and SD over participants."""
     rows, values = [], []
     models = [m for m in MODEL_LABELS if m in fits]
     for part, part_label in SETS.items():
         thesis = {"Scored by": "Thesis (Table 4.1)", "Set": part_label}
         for m in models:
-            mean, sd = THESIS_TABLE_4_1[m][part]
-            thesis |= {MODEL_LABELS[m]: f"{mean:.2f}%", f"{MODEL_LABELS[m]} STD": f"{sd:.2f}"}
+            thesis |= {
+                MODEL_LABELS[m]: _printed(reported, "4.1", f"model/{part}", m),
+                f"{MODEL_LABELS[m]} STD": _printed(reported, "4.1", f"model/{part}", f"{m}/sd"),
+            }
         rows.append(thesis)
         for source, label in ROWS.items():
             row = {"Scored by": label, "Set": part_label}
@@ -47,6 +54,8 @@ def table_4_1(fits: Mapping[str, dict]) -> BuiltTable:
                 sd = "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
                 row |= {MODEL_LABELS[m]: f"{acc['mean']:.2f}%", f"{MODEL_LABELS[m]} STD": sd}
                 values.append((f"{source}/{part}", m, acc["mean"]))
+                if acc["sd"] is not None:
+                    values.append((f"{source}/{part}", f"{m}/sd", acc["sd"]))
             rows.append(row)
     first = fits[models[0]]
     notes = (
@@ -65,10 +74,13 @@ def table_4_1(fits: Mapping[str, dict]) -> BuiltTable:
     )
     if "uninstructed" in fits.get("distance", {}):
         acc = fits["distance"]["uninstructed"]
+        printed = _printed(reported, "text_4.11", "uninstructed/all", "distance")
         notes += (
             f"Uninstructed condition scored with the Distance model (all {acc['n']} participants, "
-            f"no training): {acc['mean']:.2f}% (SD {acc['sd']:.2f}); the thesis reports 87.78%.",
+            f"no training): {acc['mean']:.2f}% (SD {acc['sd']:.2f}); the thesis reports "
+            f"{printed}.",
         )
+        values.append(("uninstructed/all", "distance", acc["mean"]))
     return BuiltTable(
         pd.DataFrame(rows), pd.DataFrame(values, columns=["row", "column", "value"]), notes
     )
@@ -99,27 +111,13 @@ CONDITION_LABELS = {
     "colour": "Colour",
     "colour_distance": "Colour and Distance",
 }
-# Section 4.9 as printed ("-0.0.39" read as -0.039).
-THESIS_CORRELATIONS = {
-    "opposite handedness": -0.039,
-    "opposite gender": -0.2001,
-    "height difference >= 5 cm": 0.0426,
-    "height difference >= 10 cm": -0.1376,
-    "height difference >= 15 cm": -0.1204,
-    "height difference >= 20 cm": 0.1651,
-    "age difference >= 5 years": 0.1736,
-    "age difference >= 10 years": 0.21396,
-    "age difference >= 15 years": 0.1534,
-    "age difference >= 20 years": 0.1076,
-    "age difference >= 25 years": 0.0023,
-}
 
 
 def _cell(acc: dict) -> tuple[str, str]:
     return f"{acc['mean']:.2f}%", "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
 
 
-def table_4_3(negotiation: Mapping[str, dict], individual: Mapping[str, dict]) -> BuiltTable:
+def table_4_3(negotiation: Mapping[str, dict], reported: pd.DataFrame) -> BuiltTable:
     """Rows: with the layer (train, test), without it (all dyads), the nearest-block baseline;
     a column pair per dyadic condition. The thesis's body is not in its text."""
     conditions = [c for c in NEGOTIATION_CONDITIONS if f"negotiation_{c}" in negotiation]
@@ -143,10 +141,12 @@ def table_4_3(negotiation: Mapping[str, dict], individual: Mapping[str, dict]) -
         - negotiation[f"negotiation_{c}"]["accuracy"]["without"]["all"]["mean"]
         for c in conditions
     }
+    values += [(f"gain/{c}", "points", g) for c, g in gain.items()]
+    printed = _printed(reported, "text_4.11", "gain/colour", "points")
     notes = (
         "Gain of the layer (test set with it minus all data without it), percentage points: "
         + ", ".join(f"{CONDITION_LABELS[c]} {g:+.2f}" for c, g in gain.items())
-        + ". The thesis reports its largest gain, 26%, for the Colour condition.",
+        + f". The thesis reports its largest gain, {printed}, for the Colour condition.",
         "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
         "for the colour conditions) applied to each agent, no training on dyadic data.",
     )
@@ -176,7 +176,7 @@ def dyad_differences(participants: pd.DataFrame) -> pd.DataFrame:
 
 
 def demographics_correlations(
-    negotiation: Mapping[str, dict], participants: pd.DataFrame
+    negotiation: Mapping[str, dict], participants: pd.DataFrame, reported: pd.DataFrame
 ) -> BuiltTable:
     """Pearson (point-biserial) correlation of dyad accuracy with each difference (Section 4.9)."""
     accuracy = pd.Series({g: a for fit in negotiation.values() for g, a in fit["per_dyad"].items()})
@@ -193,7 +193,7 @@ def demographics_correlations(
                 "Dyads with it": f"{int(flags.sum())}/{len(flags)}",
                 "r": f"{r:.4f}",
                 "p": f"{p:.3f}",
-                "Thesis r": f"{THESIS_CORRELATIONS[measure]:g}",
+                "Thesis r": _printed(reported, "4.9", measure, "r"),
             }
         )
         values.append((measure, "r", r))

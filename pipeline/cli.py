@@ -87,6 +87,8 @@ def _calibrated_rows(targets_path: str | None, table: str) -> set[str]:
 
 def _table(args: argparse.Namespace) -> None:
     entry = registry.entry(args.id)
+    if "rule" in entry:
+        raise InputError(f"table {args.id} is built by the {entry['rule']} step, not `table`")
     dataset = entry.get("dataset", "measures")
     if getattr(args, dataset) is None:
         raise InputError(f"table {args.id} is built from {dataset}: give --{dataset}")
@@ -200,7 +202,7 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_measures)
 
     p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
-    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.tables())}")
+    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.generic_tables())}")
     p.add_argument("--measures", help="participant_measures.csv (tables of measures)")
     p.add_argument("--interviews", help="interviews.csv (tables of interview codes)")
     p.add_argument("--characters", help="hrc_characters.csv (tables of per-character data)")

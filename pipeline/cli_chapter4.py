@@ -21,6 +21,8 @@ from tqdm import tqdm
 
 from dnf_core.genetic import GASettings, GAState
 from dnf_core.policies import PARAMETERS, Scenes, replay
+from pipeline import compare as comparison
+from pipeline import registry
 from pipeline.chapter4_fit import (
     FitSettings,
     accuracy_summary,
@@ -42,7 +44,7 @@ from pipeline.chapter4_tables import (
     table_4_2,
     table_4_3,
 )
-from pipeline.io import atomic_path, write_text
+from pipeline.io import atomic_path, write_csv, write_text
 from pipeline.motion_schema import TABLES, read_motion_logs, write_parquet
 from pipeline.render import caption_with_source, write_all
 
@@ -209,48 +211,26 @@ def _read_fits(paths: list[str]) -> dict[str, dict]:
 
 
 def _tables(args: argparse.Namespace) -> None:
+    """Tables 4.1-4.3 and 4.9 (captions from the registry) and their comparisons with the
+    numbers the thesis prints (kind data: the motion cohort is not calibrated to them)."""
     fits = _read_fits(args.fits)
     negotiation = _read_fits(args.negotiation_fits)
     participants = read_motion_logs({n: Path(args.dyadic_logs) / f"{n}.parquet" for n in TABLES})[
         "participants"
     ]
-    for table_id, built, caption, label in (
-        (
-            "table_4_1",
-            table_4_1(fits),
-            "Performance of the policy models for the individual experiment: accuracy per "
-            "participant, mean and SD (0-100%), beside two baselines on the same participants.",
-            None,
-        ),
-        (
-            "table_4_2",
-            table_4_2({**fits, **negotiation}),
-            "DNF parameters of the fitted models: the individual models and the negotiation layer "
-            "per dyadic condition (widths in field cells, tau in steps).",
-            None,
-        ),
-        (
-            "table_4_3",
-            table_4_3(negotiation, fits),
-            "Performance of the system with and without the negotiation layer in the conditions "
-            "of the dyadic experiment: mean of the dyads' accuracy, SD over the participants.",
-            None,
-        ),
-        (
-            "table_4_9_correlations",
-            demographics_correlations(negotiation, participants),
-            "Correlation of dyad accuracy (with the negotiation layer) with the dyad's "
-            "demographic differences (Section 4.9).",
-            "Section 4.9 correlations",
-        ),
-    ):
-        write_all(
-            table_id,
-            caption_with_source(caption, args.data_label),
-            built,
-            Path(args.tables_dir) / table_id,
-            label,
-        )
+    reported = comparison.read_reported(args.reported)
+    built_tables = {
+        "table_4_1": table_4_1(fits, reported),
+        "table_4_2": table_4_2({**fits, **negotiation}),
+        "table_4_3": table_4_3(negotiation, reported),
+        "table_4_9_correlations": demographics_correlations(negotiation, participants, reported),
+    }
+    for table_id, built in built_tables.items():
+        entry = registry.entry(table_id)
+        caption = caption_with_source(entry["caption"], args.data_label)
+        write_all(table_id, caption, built, Path(args.tables_dir) / table_id, entry.get("label"))
+        compared = [comparison.compare(reported, key, built.values) for key in entry["reported"]]
+        write_csv(Path(args.comparisons_dir) / f"{table_id}.csv", pd.concat(compared))
 
 
 def _approach_samples(labels: np.ndarray, valid: np.ndarray, lead: int = 2) -> list[int]:
@@ -370,6 +350,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fits", nargs="+", required=True, help="individual fit JSON files")
     p.add_argument("--negotiation-fits", nargs="+", required=True, help="negotiation fit JSONs")
     p.add_argument("--dyadic-logs", required=True, help="dyadic log directory (participants)")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--data-label", required=True)
     p.add_argument("--tables-dir", required=True)
+    p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
     p.set_defaults(func=_tables)

@@ -23,14 +23,20 @@ def validate(config: Mapping, source: str) -> None:
     """Raise InputError naming the key and what was expected, for the first problems found."""
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(dict(config)), key=lambda e: list(e.absolute_path))
-    if not errors:
-        return
     lines = []
     for err in errors[:5]:
         key = ".".join(str(p) for p in err.absolute_path) or "(top level)"
         expected = err.schema.get("description") or _expected(err)
         lines.append(f"{source}: key {key!r}: {err.message}; expected {expected}")
-    raise InputError("\n".join(lines))
+    if not errors:  # what a JSON schema cannot say: the chosen GA profile must be defined
+        section = config.get("chapter4", {})
+        if section.get("profile") not in section.get("profiles", {}):
+            lines.append(
+                f"{source}: key 'chapter4.profile': {section.get('profile')!r} is not defined; "
+                f"expected one of {sorted(section.get('profiles', {}))}"
+            )
+    if lines:
+        raise InputError("\n".join(lines))
 
 
 def _expected(err: jsonschema.ValidationError) -> str:

@@ -26,6 +26,11 @@ def tables() -> dict[str, dict]:
     return _by_id("tables")
 
 
+def generic_tables() -> dict[str, dict]:
+    """The table entries the generic `table` rule builds (no rule of their own)."""
+    return {k: e for k, e in tables().items() if "rule" not in e}
+
+
 def figures() -> dict[str, dict]:
     """Figure entries by id, in the order the thesis prints them."""
     return _by_id("figures")

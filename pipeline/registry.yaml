@@ -4,7 +4,30 @@
 # dataset: measures (per-participant measures, the default) or interviews; label: how
 # tables the thesis does not number are titled; options: builder arguments; config_section:
 # a config section whose keys are passed to the builder too (conventions users may change).
+# rule: the Snakemake rule that builds an entry when it is not the generic `table` rule
+# (Chapter 4's tables come from the model fits); reported is then a list of table keys.
 tables:
+  - id: table_4_1
+    chapter: "4"
+    rule: chapter4_tables
+    reported: ["4.1", "text_4.11"]
+    caption: "Performance of the policy models for the individual experiment: accuracy per participant, mean and SD (0-100%), beside two baselines on the same participants."
+  - id: table_4_2
+    chapter: "4"
+    rule: chapter4_tables
+    reported: ["4.2"]
+    caption: "DNF parameters of the fitted models: the individual models and the negotiation layer per dyadic condition (widths in field cells, tau in steps)."
+  - id: table_4_3
+    chapter: "4"
+    rule: chapter4_tables
+    reported: ["4.3", "text_4.11"]
+    caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants."
+  - id: table_4_9_correlations
+    chapter: "4"
+    rule: chapter4_tables
+    reported: ["4.9"]
+    label: "Section 4.9 correlations"
+    caption: "Correlation of dyad accuracy (with the negotiation layer) with the dyad's demographic differences (Section 4.9)."
   - id: table_5_1
     chapter: "5"
     builder: normality_effect

@@ -20,7 +20,7 @@ import yaml
 from pipeline import ledger as ledger_module
 from pipeline import registry
 from pipeline.io import sha256
-from pipeline.render import figure_title, title
+from pipeline.render import figure_title
 
 PACKAGES = (
     "numpy",
@@ -82,8 +82,9 @@ def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
     }
 
 
-def _extra_table_item(markdown_path: Path) -> dict:
-    """A table rendered outside the registry (Chapter 4): its CSV, caption and notes."""
+def _table_item(markdown_path: Path, compared: str = "none (not in the ledger)") -> dict:
+    """A rendered table: its CSV, the caption and notes of its Markdown (which name its data
+    source), and what the ledger found for it."""
     frame = pd.read_csv(markdown_path.with_suffix(".csv"), dtype=str, keep_default_na=False)
     first = markdown_path.read_text().splitlines()[0]  # "**Title:** caption"
     label, _, caption = first.removeprefix("**").partition(":** ")
@@ -94,7 +95,7 @@ def _extra_table_item(markdown_path: Path) -> dict:
             frame, f"<strong>{html.escape(label)}:</strong> {html.escape(caption)}"
         ),
         "notes": _notes(markdown_path),
-        "compared": "none (not in the ledger)",
+        "compared": compared,
     }
 
 
@@ -147,41 +148,25 @@ def build(
     chapter4_tables: list[Path] = (),
     chapter4_figures: list[Path] = (),
 ) -> str:
-    """The report page as a string; Chapter 4's tables and figures (built outside the
-    registry, from the motion logs and the model fits) are given as paths."""
+    """The report page as a string; Chapter 4's motion tables and model figures (built
+    outside the registry) are given as paths and follow its registry tables."""
     ledger = pd.read_csv(ledger_csv, dtype={"table": str, "printed": str})
     chapters = []
     for key, name in CHAPTERS.items():
         entries = [e for e in registry.tables().values() if e["chapter"] == key]
-        if key == "4" and (chapter4_tables or chapter4_figures):
-            items = [_extra_table_item(Path(p)) for p in chapter4_tables]
-            items += [_extra_figure_item(Path(p)) for p in chapter4_figures]
-            chapters.append({"name": name, "tables": items})
+        extras = []
+        if key == "4":
+            extras = [_table_item(Path(p)) for p in chapter4_tables]
+            extras += [_extra_figure_item(Path(p)) for p in chapter4_figures]
+        figures = [f for f in registry.figures().values() if f["chapter"] == key]
+        if not entries and not figures and not extras:
             continue
-        if not entries and not any(f["chapter"] == key for f in registry.figures().values()):
-            continue
-        items = [
-            _figure_item(e, figures_dir, data_label)
-            for e in registry.figures().values()
-            if e["chapter"] == key
-        ]
+        items = [_figure_item(e, figures_dir, data_label) for e in figures]
         for e in entries:
-            frame = pd.read_csv(tables_dir / f"{e['id']}.csv", dtype=str, keep_default_na=False)
-            compared = pd.read_csv(comparisons_dir / f"{e['id']}.csv")
-            counts = compared["verdict"].value_counts()
-            label = title(e["id"], e.get("label"))
-            text = html.escape(f"{e['caption']} Data: {data_label}.")
-            caption = f"<strong>{html.escape(label)}:</strong> {text}"
-            items.append(
-                {
-                    "id": e["id"],
-                    "title": label,
-                    "html": _html_table(frame, caption),
-                    "notes": _notes(tables_dir / f"{e['id']}.md"),
-                    "compared": ", ".join(f"{n} {v}" for v, n in counts.items()) or "none",
-                }
-            )
-        chapters.append({"name": name, "tables": items})
+            counts = pd.read_csv(comparisons_dir / f"{e['id']}.csv")["verdict"].value_counts()
+            compared = ", ".join(f"{n} {v}" for v, n in counts.items()) or "none"
+            items.append(_table_item(tables_dir / f"{e['id']}.md", compared))
+        chapters.append({"name": name, "tables": items + extras})
     summary = ledger_module.summary(ledger).reset_index()
     inconsistent = ledger_module.inconsistencies(ledger)
     dz = ledger_module.dz_diagnostics(ledger_module.ledger_reported(ledger))

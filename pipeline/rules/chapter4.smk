@@ -64,9 +64,11 @@ rule chapter4_tables:
             "results/chapter4/negotiation_{condition}/fit.json", condition=NEGOTIATION_MODEL
         ),
         dyadic=motion_logs("dyadic"),
+        reported=config["reported"],
         code=CODE,
     output:
         CHAPTER4_TABLES,
+        CHAPTER4_COMPARISONS,
     params:
         python=PYTHON,
         label=MOTION_LABEL,
@@ -78,7 +80,8 @@ rule chapter4_tables:
     shell:
         "{params.python} -m pipeline chapter4-tables --fits {input.fits}"
         " --negotiation-fits {input.negotiation} --dyadic-logs {params.dyadic}"
-        " --data-label '{params.label}' --tables-dir reports/tables 2> {log}"
+        " --reported {input.reported} --data-label '{params.label}' --tables-dir reports/tables"
+        " --comparisons-dir reports/comparison 2> {log}"
         " || (cat {log} >&2; exit 1)"
 
 

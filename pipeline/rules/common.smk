@@ -29,7 +29,9 @@ else:
 PROJECT = Path(workflow.basedir)
 SOURCES = sorted(
     str(p)
-    for pattern in ("analysis/*.py", "analysis/data/*.csv", "pipeline/*.py", "pipeline/*.yaml")
+    for pattern in (
+        "analysis/*.py", "analysis/data/*.csv", "dnf_core/*.py", "pipeline/*.py", "pipeline/*.yaml"
+    )
     for p in PROJECT.glob(pattern)
 )
 CODE = "results/code_fingerprint.txt"
@@ -39,7 +41,8 @@ if config["input"]["interviews"] == "synthetic":
 else:
     INTERVIEWS = config["input"]["interviews"]
 
-TABLES = list(registry.tables())
+TABLES = list(registry.generic_tables())  # built by the generic `table` rule
+COMPARED_TABLES = list(registry.tables())  # every registry table has a comparison CSV
 FIGURES = list(registry.figures())
 FIGURE_OUTPUTS = [f"reports/figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf")]
 TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
@@ -98,11 +101,13 @@ MOTION_OUTPUTS = (
 CHAPTER4_MODELS = ["distance", "colour_distance"]
 NEGOTIATION_MODEL = {"distance": "distance", "colour": "colour_distance",
                      "colour_distance": "colour_distance"}
-CHAPTER4_TABLES = [
-    f"reports/tables/{t}.{x}"
-    for t in ("table_4_1", "table_4_2", "table_4_3", "table_4_9_correlations")
-    for x in ("md", "tex", "csv")
+CHAPTER4_TABLE_IDS = [
+    t for t, e in registry.tables().items() if e.get("rule") == "chapter4_tables"
 ]
+CHAPTER4_TABLES = [
+    f"reports/tables/{t}.{x}" for t in CHAPTER4_TABLE_IDS for x in ("md", "tex", "csv")
+]
+CHAPTER4_COMPARISONS = [f"reports/comparison/{t}.csv" for t in CHAPTER4_TABLE_IDS]
 CHAPTER4_FIGURES = [
     f"reports/figures/{f}.{x}" for f in ("fig_3_4", "fig_4_3", "fig_4_4", "fig_4_5")
     for x in ("png", "pdf")
@@ -113,11 +118,9 @@ CHAPTER4_OUTPUTS = CHAPTER4_TABLES + CHAPTER4_FIGURES + [
     for f in ("fit.json", "replay.parquet")
 ]
 
-# What the report shows for Chapter 4 (built outside the registry).
+# What the report shows for Chapter 4 beside its registry tables (built outside the registry).
 CHAPTER4_REPORT_TABLES = [
-    f"reports/tables/{t}.md"
-    for t in ("table_motion_cohort", "table_motion_demographics", "table_4_1", "table_4_2",
-              "table_4_3", "table_4_9_correlations")
+    f"reports/tables/{t}.md" for t in ("table_motion_cohort", "table_motion_demographics")
 ]
 CHAPTER4_REPORT_FIGURES = [
     f"reports/figures/{f}.png"

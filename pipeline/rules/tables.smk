@@ -58,7 +58,7 @@ rule figure:
 rule ledger:
     input:
         reported=config["reported"],
-        comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
+        comparisons=expand("reports/comparison/{table}.csv", table=COMPARED_TABLES),
         code=CODE,
     output:
         csv="reports/ledger.csv",
@@ -78,9 +78,9 @@ rule ledger:
 
 rule report:
     input:
-        tables=TABLE_OUTPUTS,
+        tables=TABLE_OUTPUTS + CHAPTER4_TABLES,
         figures=FIGURE_OUTPUTS,
-        comparisons=expand("reports/comparison/{table}.csv", table=TABLES),
+        comparisons=expand("reports/comparison/{table}.csv", table=COMPARED_TABLES),
         ledger="reports/ledger.csv",
         chapter4_tables=CHAPTER4_REPORT_TABLES,
         chapter4_figures=CHAPTER4_REPORT_FIGURES,
@@ -115,7 +115,7 @@ rule manifest:
         MOTION_OUTPUTS,
         CHAPTER4_OUTPUTS,
         ALL_MOTION_LOGS if SYNTHETIC_MOTION else [],
-        expand("reports/comparison/{table}.csv", table=TABLES),
+        expand("reports/comparison/{table}.csv", table=COMPARED_TABLES),
         "reports/ledger.csv",
         "reports/ledger.md",
         "reports/report.html",

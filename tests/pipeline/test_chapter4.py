@@ -14,6 +14,8 @@ from pipeline.chapter4_fit import (
     trial_rows,
 )
 from pipeline.chapter4_scenes import Grid, TrialIndex, build_scenes, colour_shortlist
+from pipeline.chapter4_tables import table_4_1
+from pipeline.compare import compare, read_reported
 from pipeline.motion_derive import downsample, next_block_labels
 from pipeline.synthetic_motion import MotionSettings, simulate_motion
 from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
@@ -157,3 +159,35 @@ def test_trial_rows_take_both_agents_of_a_chosen_trial():
     rows = trial_rows(TrialIndex(frame), chosen)
     assert frame.iloc[rows][["group", "trial"]].drop_duplicates().values.tolist() == [["d2", 3]]
     assert sorted(frame.iloc[rows]["agent"]) == ["p1", "p2"]
+
+
+def _fit(model_acc: dict[str, tuple[float, float]], other: float = 50.0) -> dict:
+    """A fit result whose DNF model scored model_acc[part] = (mean, sd)."""
+    acc = {
+        "model": {p: {"mean": m, "sd": s, "n": 5} for p, (m, s) in model_acc.items()},
+        "nearest_block": {p: {"mean": other, "sd": 1.0, "n": 5} for p in model_acc},
+        "most_frequent_block": {p: {"mean": other, "sd": None, "n": 5} for p in model_acc},
+    }
+    return {
+        "accuracy": acc,
+        "profile": "quick",
+        "ga": {"population": 4, "max_generations": 1, "stall_generations": 50},
+        "generations": 1,
+    }
+
+
+def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
+    reported = read_reported(root / "data/reported/thesis_numbers.csv")
+    fits = {
+        "distance": _fit({"train": (89.52, 3.72), "test": (80.0, 4.28)}),
+        "colour_distance": _fit({"train": (86.7, 2.94), "test": (86.26, 3.08)}),
+    }
+    fits["distance"]["uninstructed"] = {"mean": 87.78, "sd": 2.0, "n": 9}
+    built = table_4_1(fits, reported)
+    assert built.display.iloc[0]["Distance"] == "89.52%"  # the printed row, from the CSV
+    verdicts = compare(reported, "4.1", built.values).set_index(["row", "column"])["verdict"]
+    assert verdicts[("model/test", "distance")] == "differs"  # 80 is not 84.69
+    assert (verdicts.drop(("model/test", "distance")) == "match").all()
+    assert len(verdicts) == 8
+    text = compare(reported, "text_4.11", built.values)
+    assert text[["row", "verdict"]].values.tolist() == [["uninstructed/all", "match"]]

@@ -47,3 +47,18 @@ def test_unknown_key_is_named(good):
     bad["analysis"]["alhpa"] = 0.05
     with pytest.raises(InputError, match="alhpa"):
         config.validate(bad, "my.yaml")
+
+
+def test_the_thesis_overlay_over_the_default_is_valid_and_selects_the_thesis_budget(root, good):
+    overlay = yaml.safe_load((root / "config" / "thesis_profile.yaml").read_text())
+    merged = copy.deepcopy(good)
+    merged["chapter4"].update(overlay["chapter4"])
+    config.validate(merged, "merged")
+    assert merged["chapter4"]["profiles"][merged["chapter4"]["profile"]]["population"] == 200
+
+
+def test_an_undefined_ga_profile_is_named(good):
+    bad = copy.deepcopy(good)
+    bad["chapter4"]["profile"] = "thesis-like"
+    with pytest.raises(InputError, match="'chapter4.profile': 'thesis-like' is not defined"):
+        config.validate(bad, "my.yaml")

@@ -52,7 +52,7 @@ def test_format_p_prints_matlab_clamps():
 
 def test_every_registry_entry_builds_and_renders(data, root):
     settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
-    for table_id, entry in registry.tables().items():
+    for table_id, entry in registry.generic_tables().items():
         built = build(entry, data, 0.05, settings)
         assert not built.display.empty and not built.values.empty
         assert built.values["value"].notna().all()
