@@ -131,6 +131,14 @@ def stalled(history: list[float], settings: GASettings) -> bool:
     return len(history) > window and history[-window - 1] - history[-1] <= settings.tolerance
 
 
+def stall_count(history: list[float], settings: GASettings) -> int:
+    """Generations since the best error last improved by more than the tolerance; the
+    run stops when this reaches stall_generations (so it is also how far from stopping)."""
+    best = np.asarray(history)
+    improved_after = np.flatnonzero(best - best[-1] > settings.tolerance)  # then improved
+    return len(best) - 1 if improved_after.size == 0 else len(best) - 2 - int(improved_after[-1])
+
+
 def fit(
     objective: Objective,
     bounds: np.ndarray,

@@ -19,7 +19,7 @@ import pandas as pd
 import yaml
 from tqdm import tqdm
 
-from dnf_core.genetic import GASettings, GAState
+from dnf_core.genetic import GASettings, GAState, stall_count
 from dnf_core.policies import PARAMETERS, Scenes, replay
 from pipeline import compare as comparison
 from pipeline import registry
@@ -52,12 +52,23 @@ from pipeline.render import caption_with_source, write_all
 MODELS = {"distance": "distance", "colour_distance": "colour_distance"}
 
 
-def _checkpoint_writer(path: Path, key: dict, bar: tqdm):
+def _checkpoint_writer(path: Path, key: dict, bar: tqdm, settings: GASettings):
+    """Checkpoint each generation and advance the bar. The bar's total is the earliest
+    generation the stall rule can stop at, so its ETA is a lower bound that moves out
+    whenever the best error improves; `stall` counts generations without improvement."""
+
     def on_generation(state: GAState) -> None:
         with atomic_path(path) as tmp:
             tmp.write_bytes(pickle.dumps({"key": key, "state": state}))
+        stall = stall_count(state.best_history, settings)
+        earliest = state.generation + settings.stall_generations - stall
+        bar.total = min(settings.max_generations, earliest)
         bar.n = state.generation
-        bar.set_postfix(best=f"{state.best_score:.4f}", mean=f"{np.mean(state.scores):.4f}")
+        bar.set_postfix(
+            best=f"{state.best_score:.4f}",
+            mean=f"{np.mean(state.scores):.4f}",
+            stall=f"{stall}/{settings.stall_generations}",
+        )
         bar.refresh()
 
     return on_generation
@@ -109,15 +120,15 @@ def _fit(job: _Job, args, name: str, train: np.ndarray | None = None) -> tuple[G
     checkpoint = Path(args.checkpoint)
     resume = _resume(checkpoint, key)
     start = time.perf_counter()
+    ga = job.settings.ga
     with tqdm(
-        total=job.settings.ga.max_generations,
+        total=min(ga.max_generations, ga.stall_generations),
         desc=f"GA {name}",
         unit="gen",
         initial=resume.generation if resume else 0,
     ) as bar:
-        state = fit_policy(
-            job.scenes.subset(train), job.settings, resume, _checkpoint_writer(checkpoint, key, bar)
-        )
+        writer = _checkpoint_writer(checkpoint, key, bar, ga)
+        state = fit_policy(job.scenes.subset(train), job.settings, resume, writer)
     print(
         f"{name}: {state.generation} generations in {time.perf_counter() - start:.1f} s",
         file=sys.stderr,

@@ -5,7 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from dnf_core.genetic import GASettings, elite_count, fit, stalled
+from dnf_core.genetic import GASettings, elite_count, fit, stall_count, stalled
 
 TARGET = np.array([0.3, -1.2, 2.0, 4.5])
 BOUNDS = np.array([[-5.0, 5.0]] * 4)
@@ -38,6 +38,22 @@ def test_stall_rule():
     s = GASettings(stall_generations=3, tolerance=1e-6)
     assert not stalled([5, 4, 3, 2], s)
     assert stalled([5, 4, 4, 4, 4], s)
+
+
+def test_stall_count_says_how_far_the_run_is_from_stopping():
+    s = GASettings(stall_generations=3, tolerance=1e-6)
+    assert [stall_count(h, s) for h in ([5], [5, 4], [5, 4, 4], [5, 4, 4, 4 - 1e-7])] == [
+        0,
+        0,
+        1,
+        2,
+    ]
+    state = fit(sphere, BOUNDS, replace(SETTINGS, max_generations=300))
+    history = state.best_history
+    stops = [stalled(history[: k + 1], SETTINGS) for k in range(len(history))]
+    counts = [stall_count(history[: k + 1], SETTINGS) for k in range(len(history))]
+    assert stops.index(True) == len(history) - 1  # the fit stopped at the first stall
+    assert [c >= SETTINGS.stall_generations for c in counts] == stops
 
 
 def test_a_resumed_fit_equals_an_uninterrupted_one():
