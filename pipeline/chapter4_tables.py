@@ -117,6 +117,11 @@ def _cell(acc: dict) -> tuple[str, str]:
     return f"{acc['mean']:.2f}%", "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
 
 
+def _styles(trials: list[dict]) -> str:
+    counts = pd.Series([t["style"] for t in trials]).value_counts().sort_index()
+    return ", ".join(f"{n} {style}" for style, n in counts.items())
+
+
 def table_4_3(negotiation: Mapping[str, dict], reported: pd.DataFrame) -> BuiltTable:
     """Rows: with the layer (train, test), without it (all dyads), the nearest-block baseline;
     a column pair per dyadic condition. The thesis's body is not in its text."""
@@ -150,6 +155,14 @@ def table_4_3(negotiation: Mapping[str, dict], reported: pd.DataFrame) -> BuiltT
         "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
         "for the colour conditions) applied to each agent, no training on dyadic data.",
     )
+    trained = {c: negotiation[f"negotiation_{c}"].get("training_trials") for c in conditions}
+    if any(trained.values()):
+        notes += (
+            "The layer trained on a few trials of the training dyads (Section 4.6), by the "
+            "dyad's style measured from the wrists: "
+            + "; ".join(f"{CONDITION_LABELS[c]} {_styles(t)}" for c, t in trained.items() if t)
+            + ". 'Training set' scores every trial of those dyads.",
+        )
     return BuiltTable(
         pd.DataFrame(rows), pd.DataFrame(values, columns=["row", "column", "value"]), notes
     )
