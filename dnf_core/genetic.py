@@ -125,18 +125,17 @@ def elite_count(n: int, settings: GASettings) -> int:
     return max(1, int(np.ceil(settings.elite_fraction * n)))
 
 
-def stalled(history: list[float], settings: GASettings) -> bool:
-    """No improvement of the best error by more than the tolerance in the stall window."""
-    window = settings.stall_generations
-    return len(history) > window and history[-window - 1] - history[-1] <= settings.tolerance
-
-
 def stall_count(history: list[float], settings: GASettings) -> int:
-    """Generations since the best error last improved by more than the tolerance; the
-    run stops when this reaches stall_generations (so it is also how far from stopping)."""
+    """Generations since the best error last improved by more than the tolerance (the
+    best error never rises: the elite keeps it)."""
     best = np.asarray(history)
     improved_after = np.flatnonzero(best - best[-1] > settings.tolerance)  # then improved
     return len(best) - 1 if improved_after.size == 0 else len(best) - 2 - int(improved_after[-1])
+
+
+def stalled(history: list[float], settings: GASettings) -> bool:
+    """No improvement of the best error by more than the tolerance in the stall window."""
+    return stall_count(history, settings) >= settings.stall_generations
 
 
 def fit(
