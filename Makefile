@@ -5,19 +5,23 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
-SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --quiet reason host
+# One line per finished job on the console (the logger plugin in
+# snakemake_logger_plugin_hrc_console/); Snakemake's full log stays in .snakemake/log/.
+SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --logger hrc-console
 
 .PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench bench-motion clean
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --constraint requirements.lock --editable '.[dev]'
+	$(BIN)/python -m pip install --quiet --constraint requirements.lock --editable '.[dev]' \
+	  --config-settings editable_mode=compat  # the project root on sys.path: plugins are found
 	touch $(STAMP)
 
 env: $(STAMP)  ## create or update the virtual environment
 
 reproduce: $(STAMP)  ## every table, the ledger and the report, on config/config.yaml
 	$(SNAKEMAKE) --configfile config/config.yaml
+	@$(BIN)/hrc-pipeline summary
 
 test: $(STAMP)  ## the test suite
 	$(BIN)/pytest -q
@@ -25,10 +29,10 @@ test: $(STAMP)  ## the test suite
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
 
-dry-run: $(STAMP)
+dry-run: $(STAMP)  ## the jobs a run would do now, and why
 	$(SNAKEMAKE) -n --configfile config/config.yaml
 
-ci-run: $(STAMP)  ## a real run on the small test config
+ci-run: $(STAMP)  ## a real run on the small test config (an overlay of config/config.yaml)
 	$(SNAKEMAKE) --configfile config/test.yaml
 
 check-reproducible: $(STAMP)  ## the test config twice from scratch: manifests must be identical

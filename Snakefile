@@ -1,6 +1,7 @@
 """Reproduction pipeline of 'A Novel Decision-Making Architecture for Human-Robot
-Collaboration': data -> per-participant measures -> every thesis table -> comparison.
+Collaboration': data -> measures and model fits -> every thesis exhibit -> the ledger.
 
+    make reproduce                                       # everything, readable console
     snakemake --cores 2                                  # everything
     snakemake --cores 2 reports/tables/table_A_1.md      # one table
 """
@@ -30,10 +31,8 @@ include: "pipeline/rules/tables.smk"
 rule all:
     default_target: True
     input:
-        TABLE_OUTPUTS,
-        FIGURE_OUTPUTS,
-        MOTION_OUTPUTS,
-        CHAPTER4_OUTPUTS,
+        EXHIBIT_OUTPUTS,
+        FITS,
         "reports/ledger.md",
         "reports/report.html",
         "reports/manifest.sha256",

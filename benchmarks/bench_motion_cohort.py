@@ -17,9 +17,8 @@ from pathlib import Path
 
 import yaml
 
-from pipeline.cli_motion import motion_settings
-from pipeline.motion_schema import TABLES, read_motion_logs, write_parquet
-from pipeline.synthetic_motion import simulate_motion
+from pipeline.ingest.motion import TABLES, read_motion_logs, write_parquet
+from pipeline.synthetic.motion import motion_settings, simulate_motion
 from pipeline.task_geometry import EXPERIMENTS
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -22,14 +22,14 @@ import yaml
 from threadpoolctl import threadpool_limits
 
 from dnf_core.policies import PARAMETERS, error_rate, replay, replay_error
-from pipeline.chapter4_fit import (
+from pipeline.chapter4.fit import (
     BOUNDS,
     as_params,
     negotiation_training,
     split_groups,
     trial_rows,
 )
-from pipeline.chapter4_scenes import Grid, load_scenes
+from pipeline.chapter4.scenes import Grid, load_scenes
 
 ROOT = Path(__file__).resolve().parents[1]
 

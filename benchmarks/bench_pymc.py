@@ -20,8 +20,8 @@ def main() -> None:
     start = time.perf_counter()
     from analysis.bayes_estimation import PairedDifferenceModel, SamplerSettings
     from analysis.bayesian import normalise
-    from pipeline.hrc_measures import paired_values, participant_measures
-    from pipeline.synthetic_hrc import simulate_hrc
+    from pipeline.measures.hrc import paired_values, participant_measures
+    from pipeline.synthetic.hrc import simulate_hrc
 
     imported = time.perf_counter()
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())

@@ -21,7 +21,7 @@ import yaml
 
 from benchmarks.bench_policy_fit import training_scenes
 from dnf_core.genetic import GASettings
-from pipeline.chapter4_fit import FitSettings, fit_policy
+from pipeline.chapter4.fit import FitSettings, fit_policy
 
 ROOT = Path(__file__).resolve().parents[1]
 FITS = (  # name, experiment, condition, shortlist, negotiation

@@ -1,65 +1,14 @@
-# Small configuration for CI's real run: another seed, the same design.
+# Small configuration for CI's real run, over config/config.yaml (which the Snakefile loads
+# first; keys given here override it one by one): another seed, a much smaller motion cohort.
 seed: 7
-
-input:
-  hrc: synthetic
-  interviews: synthetic             # or data/raw/interviews.csv
-  # Motion logs of Chapter 4: 'synthetic', or one directory per experiment with
-  # samples/blocks/picks/participants.parquet (schemas in README, "Using real data").
-  motion: synthetic
 
 synthetic:
   hrc:
-    n_participants: 40
     within_subject_correlation: 0.3
-    targets: config/synthetic_targets.yaml
-  motion:                              # the human-human experiments, Section 4.4
+  motion:
     individuals_per_condition: 3
     dyads_per_condition: 3
-    adherence: {distance: 0.9, colour_distance: 0.9, uninstructed: 0.85}   # assumptions
-    parallel_share: {distance: 0.5, colour: 0.25, colour_distance: 0.5, uninstructed: 0.5}
-  interviews:
-    agreement: 0.7                     # an assumption: the thesis does not cross Q2 with Q3
 
-motion:
-  downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
-
-# Chapter 4 model fits (Sections 4.5-4.8). "quick" is the default and CI's budget; "thesis"
-# is the thesis's GA (population 200, stop after 50 stall generations).
-chapter4:
-  profile: quick
-  profiles:
-    quick: {population: 16, max_generations: 4, stall_generations: 50}
-    thesis: {population: 200, max_generations: 1000, stall_generations: 50}
-  grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
-  train_share: 0.667                   # Section 4.6: two thirds of the participants train
-  substeps: 1                          # field steps per downsampled sample
-  # Section 4.6: the negotiation layer trains on 3 trials of mainly serial and 3 of mainly
-  # parallel (training) dyads; null trains on every trial of the training dyads.
-  negotiation_training: {serial: 3, parallel: 3}
-
-analysis:
-  alpha: 0.05
-
-# Bayesian comparison of Tables 5.10-5.11 (Section 5.8.2): the conventions the thesis
-# leaves implicit. The ROPEs of the objective measures are Table 5.10's; Table 5.11 is not
-# legible, so 0.1 for the Godspeed dimensions is an assumption.
-bayes:
-  x: negotiation
-  normalise: max
-  runs: 1
-  rope: {robot_task_share: 0.1, completion_time: 0.1, conflicts: 0.5, anthropomorphism: 0.1,
-         animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1,
-         collaboration: 0.1, interaction: 0.1, robot_perception: 0.1, acting: 0.1}
-  lower_is_better: [completion_time, conflicts]
-
-# PyMC estimation beside the baycomp tables (same data, normalisation and ROPE as `bayes`).
 bayes_estimation:
   draws: 300
   tune: 300
-  chains: 2
-  target_accept: 0.9
-  hdi_prob: 0.95
-  normal_likelihood: [conflicts]   # tied count differences defeat a Student-t
-
-reported: data/reported/thesis_numbers.csv

@@ -1,1 +1,10 @@
-"""Orchestration: config, schemas, ingest, synthetic cohorts, registry, rendering, rules."""
+"""Orchestration of the reproduction, in wings that follow the data flow (imports point down):
+
+- base modules here: errors, io, config, precision, constants, task_geometry, registry,
+  codebase (code fingerprints for the rules);
+- ingest/ (schemas, validation), synthetic/ (seeded cohorts), measures/ (derived measures);
+- chapter4/ (scenes, fits, the fit result), exhibits/ (tables and figures);
+- reproduction/ (comparisons, derived checks, the ledger), report/ (HTML page, summary);
+- cli/ (command-line steps: parse, read, call one function, write);
+- rules/ (Snakemake), schemas/ (the config schema), the registry of exhibits.
+"""

@@ -58,12 +58,25 @@ def _expected(err: jsonschema.ValidationError) -> str:
     return ", ".join(parts) or "a value of the documented form"
 
 
-def load(path: Path | str) -> dict:
-    """Read a YAML config and validate it."""
-    path = Path(path)
-    try:
-        config = yaml.safe_load(path.read_text())
-    except FileNotFoundError as err:
-        raise InputError(f"{path}: config file not found") from err
-    validate(config or {}, str(path))
+def merge(base: Mapping, overlay: Mapping) -> dict:
+    """base with overlay's keys laid over it one by one, nested sections merged (as
+    Snakemake merges --configfile files over the Snakefile's configfile)."""
+    out = dict(base)
+    for key, value in overlay.items():
+        if isinstance(value, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = merge(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+def load(*paths: Path | str) -> dict:
+    """Read YAML configs, each laid over the ones before it, and validate the result."""
+    config: dict = {}
+    for path in map(Path, paths):
+        try:
+            config = merge(config, yaml.safe_load(path.read_text()) or {})
+        except FileNotFoundError as err:
+            raise InputError(f"{path}: config file not found") from err
+    validate(config, " + ".join(map(str, paths)))
     return config

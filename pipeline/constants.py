@@ -6,6 +6,7 @@ hard-coded inside them (../DESIGN.md section 3).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from types import MappingProxyType
 
 # 7-segment display: a top, b top-right, c bottom-right, d bottom, e bottom-left,
@@ -99,4 +100,37 @@ MEASURE_DECIMALS = MappingProxyType(
         **{dimension: (3, 3) for dimension in GODSPEED_ITEMS},
         **{dimension: (3, 2) for dimension in PERDITA_ITEMS},  # Table 6.3
     }
+)
+
+
+@dataclass(frozen=True)
+class Demographics:
+    """Section 4.4's summary of one experiment's participants."""
+
+    n: int
+    male: int
+    left_handed: int
+    dual_handed: int
+    age: tuple[float, float, float, float]  # mean, SD, min, max (years)
+    height: tuple[float, float, float, float]  # mean, SD, min, max (cm)
+
+
+# Section 4.4. The dyadic text lists 85 right-, 11 left- and 2 dual-handed among 96 people
+# (98); we read the 85 as including the two dual-handed, who used their right hand.
+DEMOGRAPHICS = MappingProxyType(
+    {
+        "individual": Demographics(60, 44, 11, 0, (28.78, 5.7, 20, 48), (175.4, 8.63, 157, 191)),
+        "dyadic": Demographics(96, 48, 11, 2, (30.92, 10.87, 18, 67), (171.27, 10.26, 148, 193)),
+    }
+)
+DYAD_GENDER_MIX = MappingProxyType({"MM": 16, "FF": 16, "MF": 16})  # Section 4.4, 48 dyads
+
+
+# Chapter 4's models: each individual policy model and the condition it is fitted to
+# (Table 4.1), and each dyadic condition with a negotiation layer and the individual model
+# it builds on (the colour conditions use the integrator: the colour shortlist, distance
+# among it).
+INDIVIDUAL_MODELS = MappingProxyType({"distance": "distance", "colour_distance": "colour_distance"})
+NEGOTIATION_MODELS = MappingProxyType(
+    {"distance": "distance", "colour": "colour_distance", "colour_distance": "colour_distance"}
 )

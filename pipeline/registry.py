@@ -1,11 +1,20 @@
-"""The registry of thesis tables (pipeline/registry.yaml): the single list rules come from."""
+"""The registry of exhibits (pipeline/registry.yaml): the single list rules come from.
+
+Every thesis table and figure the pipeline builds has one entry; Snakemake's rules, their
+targets, the report's order and the README's exhibit list are generated from it.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from functools import lru_cache
 from importlib import resources
+from pathlib import Path
 
 import yaml
+
+TABLE_FORMATS = ("md", "tex", "csv")
+FIGURE_FORMATS = ("png", "pdf")
 
 
 @lru_cache(maxsize=1)
@@ -26,20 +35,77 @@ def tables() -> dict[str, dict]:
     return _by_id("tables")
 
 
-def generic_tables() -> dict[str, dict]:
-    """The table entries the generic `table` rule builds (no rule of their own)."""
-    return {k: e for k, e in tables().items() if "rule" not in e}
-
-
 def figures() -> dict[str, dict]:
     """Figure entries by id, in the order the thesis prints them."""
     return _by_id("figures")
 
 
-def entry(table_id: str) -> dict:
+def generic_tables() -> dict[str, dict]:
+    """The table entries the generic `table` rule builds (no rule of their own)."""
+    return {k: e for k, e in tables().items() if "rule" not in e}
+
+
+def generic_figures() -> dict[str, dict]:
+    """The figure entries the generic `figure` rule builds."""
+    return {k: e for k, e in figures().items() if "rule" not in e}
+
+
+def of_rule(rule: str) -> dict[str, dict]:
+    """Entries (tables and figures) a named rule builds."""
+    return {k: e for k, e in (tables() | figures()).items() if e.get("rule") == rule}
+
+
+def compared(entry: Mapping) -> bool:
+    """Whether an exhibit has a comparison CSV (a table with printed numbers to set beside
+    it; tables of the generic rule always write one)."""
+    return entry["id"] in tables() and ("rule" not in entry or entry["reported"] != "none")
+
+
+def outputs(entry: Mapping) -> list[str]:
+    """The files an exhibit's rule writes for it."""
+    if entry["id"] in tables():
+        files = [f"reports/tables/{entry['id']}.{x}" for x in TABLE_FORMATS]
+        if compared(entry):
+            files.append(f"reports/comparison/{entry['id']}.csv")
+        return files
+    return [f"reports/figures/{entry['id']}.{x}" for x in entry.get("formats", FIGURE_FORMATS)]
+
+
+def entry(exhibit_id: str) -> dict:
     """One table or figure entry; a clear error for an unknown id."""
     known = tables() | figures()
     try:
-        return known[table_id]
+        return known[exhibit_id]
     except KeyError:
-        raise KeyError(f"unknown exhibit {table_id!r}; known: {', '.join(known)}") from None
+        raise KeyError(f"unknown exhibit {exhibit_id!r}; known: {', '.join(known)}") from None
+
+
+def title(exhibit_id: str) -> str:
+    """'Table 5.1' / 'Figure 5.2' for a thesis exhibit, or the entry's label."""
+    found = entry(exhibit_id)
+    if "label" in found:
+        return found["label"]
+    kind, _, number = exhibit_id.partition("_")
+    return {"table": "Table ", "fig": "Figure "}[kind] + number.replace("_", ".")
+
+
+def run_options(exhibit: Mapping, config: Mapping) -> dict:
+    """The run's values an entry's builder receives: the config sections it names
+    (`config_section`) and the seed if it is `seeded`."""
+    sections = exhibit.get("config_section", [])
+    options: dict = {}
+    for section in [sections] if isinstance(sections, str) else sections:
+        options |= dict(config.get(section, {}))
+    if exhibit.get("seeded"):
+        options["seed"] = config["seed"]
+    return options
+
+
+def markdown_list() -> str:
+    """Every exhibit with its target and its other files, as the README's table."""
+    rows = ["| Exhibit | Target | Also written (under reports/) |", "| --- | --- | --- |"]
+    for exhibit_id, found in (tables() | figures()).items():
+        files = outputs(found)
+        shown = ", ".join(f"`{Path(f).relative_to('reports')}`" for f in files[1:])
+        rows.append(f"| {title(exhibit_id)}: {found['caption']} | `{files[0]}` | {shown} |")
+    return "\n".join(rows) + "\n"

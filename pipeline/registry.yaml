@@ -1,12 +1,29 @@
-# Registry of the thesis's tables: one entry a table, rules and targets are generated from it.
-# id: output stem under reports/tables/; builder: a function in pipeline/tables.py;
-# reported: the table key in data/reported/thesis_numbers.csv; caption: the thesis's caption;
-# dataset: measures (per-participant measures, the default) or interviews; label: how
-# tables the thesis does not number are titled; options: builder arguments; config_section:
-# a config section whose keys are passed to the builder too (conventions users may change).
-# rule: the Snakemake rule that builds an entry when it is not the generic `table` rule
-# (Chapter 4's tables come from the model fits); reported is then a list of table keys.
+# Registry of every exhibit: one entry a table or figure; rules, targets and the report's
+# order come from it. id: output stem under reports/tables/ or reports/figures/;
+# builder: a key of pipeline/exhibits/build.py's BUILDERS (tables) or figures.py's FIGURES;
+# reported: the table key in data/reported/thesis_numbers.csv ("none": nothing printed);
+# caption: the thesis's caption (for figures built from a trial, the figure adds which);
+# dataset: measures (per-participant measures, the default), interviews, characters or car;
+# label: how exhibits the thesis does not number are titled; options: builder arguments;
+# config_section: config sections whose keys are passed to the builder too (conventions
+# users may change); seeded: the builder also gets the run's seed.
+# rule: the Snakemake rule that builds an entry when it is not the generic `table` or
+# `figure` rule (Chapter 4's exhibits come from the model fits and the motion logs);
+# reported is then a list of table keys. data: none for an exhibit drawn from no data;
+# formats: the figure's files (png and pdf unless given).
 tables:
+  - id: table_motion_cohort
+    chapter: "4"
+    rule: motion_summary
+    label: "Motion cohort"
+    reported: "none"
+    caption: "Motion cohort of the human-human experiments (Sections 4.1-4.4), measured from the logs: per experiment and condition."
+  - id: table_motion_demographics
+    chapter: "4"
+    rule: motion_summary
+    label: "Motion participants"
+    reported: "none"
+    caption: "Participants of the human-human experiments beside Section 4.4's summary."
   - id: table_4_1
     chapter: "4"
     rule: chapter4_tables
@@ -186,7 +203,7 @@ tables:
       equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
   - id: table_6_1
     chapter: "6"
-    builder: car_tables.orders
+    builder: car_orders
     dataset: car
     experiment: car
     reported: "none"
@@ -200,7 +217,7 @@ tables:
     caption: "Mean and standard deviation of the PeRDITA dimensions per condition (each participant's mean over its three trials)."
   - id: table_6_3
     chapter: "6"
-    builder: car_tables.by_position
+    builder: car_by_position
     dataset: car
     experiment: car
     measures: [collaboration, interaction, robot_perception, acting]
@@ -215,7 +232,7 @@ tables:
     caption: "Mean and standard deviation of the objective measure based on conditions."
   - id: table_6_5
     chapter: "6"
-    builder: car_tables.order_anova
+    builder: car_order_anova
     dataset: car
     experiment: car
     measures: [completion_time]
@@ -223,7 +240,7 @@ tables:
     caption: "ANOVA Table for task completion time based on the order of trials (all six trial positions)."
   - id: table_6_6
     chapter: "6"
-    builder: car_tables.order_anova
+    builder: car_order_anova
     dataset: car
     experiment: car
     measures: [completion_time]
@@ -232,7 +249,7 @@ tables:
     options: {condition: wizard}
   - id: table_6_7
     chapter: "6"
-    builder: car_tables.by_position
+    builder: car_by_position
     dataset: car
     experiment: car
     measures: [completion_time, robot_task_share, conflicts]
@@ -269,7 +286,7 @@ tables:
   - id: table_mixed_car
     chapter: "6"
     label: "Mixed model with trial position, car assembly"
-    builder: car_tables.mixed_order
+    builder: car_mixed_order
     dataset: car
     experiment: car
     measures: [completion_time, robot_task_share, conflicts, collaboration, interaction, robot_perception, acting]
@@ -388,8 +405,54 @@ tables:
     reported: "A.16"
     caption: "ANOVA Table for the Godspeed Perceived Safety in the second experiment."
 
-# Figures: id -> reports/figures/<id>.png and .pdf; builder: a function in pipeline/figures.py.
 figures:
+  - id: fig_motion_distance
+    chapter: "4"
+    rule: motion_figure
+    label: "Motion logs, distance condition"
+    options: {condition: distance}
+    caption: "Top view of one trial per experiment, distance condition: blocks at their start positions, wrist paths, picks numbered in grasp order."
+  - id: fig_motion_colour
+    chapter: "4"
+    rule: motion_figure
+    label: "Motion logs, colour condition"
+    options: {condition: colour}
+    caption: "Top view of one trial per experiment, colour condition: blocks at their start positions, wrist paths, picks numbered in grasp order."
+  - id: fig_motion_colour_distance
+    chapter: "4"
+    rule: motion_figure
+    label: "Motion logs, colour and distance condition"
+    options: {condition: colour_distance}
+    caption: "Top view of one trial per experiment, colour distance condition: blocks at their start positions, wrist paths, picks numbered in grasp order."
+  - id: fig_motion_uninstructed
+    chapter: "4"
+    rule: motion_figure
+    label: "Motion logs, uninstructed condition"
+    options: {condition: uninstructed}
+    caption: "Top view of one trial per experiment, uninstructed condition: blocks at their start positions, wrist paths, picks numbered in grasp order."
+  - id: fig_3_4
+    chapter: "4"
+    rule: chapter4_figures
+    data: none
+    caption: "Examples of interaction kernels (Eq 4.2): working memory (green), detection (blue), selection (red); response to one active cell."
+  - id: fig_4_3
+    chapter: "4"
+    rule: chapter4_figures
+    caption: "Distance model's activation over the table top; outlined: the predicted block."
+  - id: fig_4_4
+    chapter: "4"
+    rule: chapter4_figures
+    caption: "Distance model's activation over the table top; outlined: the predicted block."
+  - id: fig_4_5
+    chapter: "4"
+    rule: chapter4_figures
+    caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer."
+  - id: anim_trial_distance
+    chapter: "4"
+    rule: chapter4_figures
+    label: "Animation: one trial of the Distance model"
+    formats: [gif]
+    caption: "The Distance model's field over one test trial, one frame per sample."
   - id: fig_5_2
     chapter: "5"
     builder: godspeed_bars

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from pipeline.synthetic_hrc import simulate_hrc
+from pipeline.synthetic.hrc import simulate_hrc
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -11,3 +11,11 @@ def test_readme_python_example_runs():
     namespace: dict = {}
     exec(code, namespace)
     assert namespace["trace"]["u.activation"].shape == (4, 1, 1, 40, 60)
+
+
+def test_readme_lists_every_registry_exhibit():
+    from pipeline import registry
+
+    text = (ROOT / "README.md").read_text()
+    listed = text.split("<!-- exhibits:start -->\n")[1].split("<!-- exhibits:end -->")[0]
+    assert listed == registry.markdown_list()

@@ -9,8 +9,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from pipeline.motion_schema import write_parquet
-from pipeline.synthetic_motion import MotionSettings, simulate_motion
+from pipeline import registry
+from pipeline.ingest.motion import write_parquet
+from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from tests.conftest import ROOT
 
 
@@ -35,6 +36,8 @@ def snakemake(workdir, *args):
 
 
 def job_counts(output: str) -> dict[str, int]:
+    if "Nothing to be done" in output:
+        return {}
     table = output.split("Job stats:")[1].split("\n\n")[0]
     return {m[1]: int(m[2]) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
 
@@ -50,26 +53,21 @@ def test_dry_run_lists_every_table(workdir):
     result = snakemake(workdir, "-n")
     assert result.returncode == 0, result.stdout
     counts = job_counts(result.stdout)
-    assert counts["table"] == 47 and counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
+    assert counts["table"] == len(registry.generic_tables())
+    assert counts["figure"] == len(registry.generic_figures())
+    assert counts["synthetic_hrc"] == 1 and counts["ledger"] == 1
     assert counts["synthetic_interviews"] == 1 and counts["report"] == 1
-    assert counts["manifest"] == 1 and counts["figure"] == 18
+    assert counts["manifest"] == 1
     assert counts["synthetic_motion"] == 2 and counts["motion_fit_input"] == 2
     assert counts["motion_summary"] == 1 and counts["motion_figure"] == 4
     assert counts["fit_policy"] == 2 and counts["fit_negotiation"] == 3
     assert counts["chapter4_tables"] == 1 and counts["chapter4_figures"] == 1
-    assert counts["total"] == 90
+    assert counts["total"] == sum(v for k, v in counts.items() if k != "total")
 
 
 def test_one_table_builds_only_what_it_needs(workdir):
     dry = snakemake(workdir, "-n", "reports/tables/table_A_1.md")
-    expected = {
-        "code_fingerprint": 1,
-        "hrc_measures": 1,
-        "resolved_config": 1,
-        "synthetic_hrc": 1,
-        "table": 1,
-        "total": 5,
-    }
+    expected = {"hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3}
     assert job_counts(dry.stdout) == expected
     run = snakemake(workdir, "reports/tables/table_A_1.md")
     assert run.returncode == 0, run.stdout
@@ -139,3 +137,79 @@ def test_real_motion_logs_replace_the_synthetic_ones(workdir):
     assert len(errors) == 1 and "picks.parquet: column 't_grasp': rows 4:" in errors[0]
     assert not (workdir / "results/motion/dyadic/fit_input.parquet").exists()
     assert not (workdir / "data/raw/synthetic").exists()
+
+
+def _checkout(target):
+    """A copy of the project's tracked files (a checkout) at target."""
+    files = subprocess.run(
+        ["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout.split()
+    for name in files:
+        if (ROOT / name).is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / name, target / name)
+    return target
+
+
+def _in(project, *args):
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "2", *args],
+        cwd=project,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+@pytest.fixture
+def built_checkout(tmp_path):
+    """A checkout whose every output exists and is up to date in Snakemake's records
+    (placeholders marked done with --touch): what a finished run leaves, in seconds."""
+    project = _checkout(tmp_path / "a")
+    summary = _in(project, "--summary")
+    assert summary.returncode == 0, summary.stderr
+    for line in summary.stdout.splitlines()[1:]:
+        path = project / line.split("\t")[0]
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.touch()
+    touched = _in(project, "--touch")
+    assert touched.returncode == 0, touched.stderr
+    assert job_counts(_in(project, "-n").stdout) == {}
+    return project
+
+
+def _planned(project, *args) -> set[str]:
+    result = _in(project, "-n", *args)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return set(job_counts(result.stdout)) - {"total", "all"}
+
+
+def test_a_rope_change_reruns_only_the_bayesian_tables_and_what_collects_them(built_checkout):
+    (built_checkout / "rope.yaml").write_text("bayes:\n  rope:\n    conflicts: 0.4\n")
+    result = _in(built_checkout, "-n", "--configfile", "rope.yaml")
+    planned = job_counts(result.stdout)
+    assert set(planned) - {"total", "all"} == {"table", "ledger", "report", "manifest"}
+    bayesian = [t for t, e in registry.generic_tables().items() if "bayes" in str(e)]
+    assert planned["table"] == len(bayesian) == 5
+    assert all(f"table={t}" in result.stdout for t in bayesian)
+
+
+def test_a_report_code_edit_reruns_only_the_report(built_checkout):
+    page = built_checkout / "pipeline" / "report" / "page.py"
+    page.write_text(page.read_text().replace('"""The HTML report', '"""The  HTML report', 1))
+    assert _planned(built_checkout) == {"report", "manifest"}
+
+
+def test_an_analysis_edit_reruns_the_tables_not_the_fits(built_checkout):
+    module = built_checkout / "analysis" / "normality.py"
+    module.write_text(module.read_text() + "\n")
+    planned = _planned(built_checkout)
+    assert "table" in planned and "ledger" in planned
+    assert not planned & {"fit_policy", "fit_negotiation", "synthetic_motion", "synthetic_hrc"}
+
+
+def test_a_moved_checkout_plans_nothing(built_checkout, tmp_path):
+    moved = tmp_path / "elsewhere" / "b"
+    moved.parent.mkdir()
+    built_checkout.rename(moved)
+    assert _planned(moved) == set()

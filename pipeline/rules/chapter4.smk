@@ -1,29 +1,33 @@
-# Chapter 4: fit the policy models to the individual experiment's logs, then Tables 4.1-4.2.
+# Chapter 4: fit the policy models to the individual experiment's logs and the negotiation
+# layer to the dyadic one, then Tables 4.1-4.3, Section 4.9 and the figures.
+wildcard_constraints:
+    model="|".join(INDIVIDUAL_MODELS),
+    dyadic_condition="|".join(NEGOTIATION_MODELS),
 
 
 rule fit_policy:
     input:
         fit_input="results/motion/individual/fit_input.parquet",
         logs=motion_logs("individual"),
-        config="results/config.resolved.yaml",
-        code=CODE,
     output:
         fit="results/chapter4/{model}/fit.json",
         replay="results/chapter4/{model}/replay.parquet",
     params:
-        python=PYTHON,
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
         checkpoint=lambda wildcards: f"results/chapter4/{wildcards.model}/checkpoint.pkl",
+        seed=SEED,
+        settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        code=code("fit"),
     threads: 2
     conda:
         ENV
     log:
         "logs/fit_policy_{model}.log",
     shell:
-        "{params.python} -m pipeline fit-policy --model {wildcards.model}"
-        " --fit-input {input.fit_input} --logs {params.logs} --config {input.config}"
+        STEP + " fit-policy --model {wildcards.model} --fit-input {input.fit_input}"
+        " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
         " --workers {threads} --checkpoint {params.checkpoint}"
-        " --out {output.fit} --replay {output.replay} 2> {log} || (cat {log} >&2; exit 1)"
+        " --out {output.fit} --replay {output.replay} " + LOGGED
 
 
 rule fit_negotiation:
@@ -31,58 +35,55 @@ rule fit_negotiation:
         fit_input="results/motion/dyadic/fit_input.parquet",
         logs=motion_logs("dyadic"),
         individual=lambda wildcards: (
-            f"results/chapter4/{NEGOTIATION_MODEL[wildcards.dyadic_condition]}/fit.json"
+            f"results/chapter4/{NEGOTIATION_MODELS[wildcards.dyadic_condition]}/fit.json"
         ),
-        config="results/config.resolved.yaml",
-        code=CODE,
     output:
         fit="results/chapter4/negotiation_{dyadic_condition}/fit.json",
         replay="results/chapter4/negotiation_{dyadic_condition}/replay.parquet",
     params:
-        python=PYTHON,
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
         checkpoint=lambda wildcards: (
             f"results/chapter4/negotiation_{wildcards.dyadic_condition}/checkpoint.pkl"
         ),
+        seed=SEED,
+        settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        code=code("fit"),
     threads: 2
     conda:
         ENV
     log:
         "logs/fit_negotiation_{dyadic_condition}.log",
     shell:
-        "{params.python} -m pipeline fit-negotiation --condition {wildcards.dyadic_condition}"
+        STEP + " fit-negotiation --condition {wildcards.dyadic_condition}"
         " --individual-fit {input.individual} --fit-input {input.fit_input}"
-        " --logs {params.logs} --config {input.config} --workers {threads}"
-        " --checkpoint {params.checkpoint} --out {output.fit} --replay {output.replay}"
-        " 2> {log} || (cat {log} >&2; exit 1)"
+        " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
+        " --workers {threads} --checkpoint {params.checkpoint}"
+        " --out {output.fit} --replay {output.replay} " + LOGGED
 
 
 rule chapter4_tables:
     input:
-        fits=expand("results/chapter4/{model}/fit.json", model=CHAPTER4_MODELS),
+        fits=expand("results/chapter4/{model}/fit.json", model=INDIVIDUAL_MODELS),
         negotiation=expand(
-            "results/chapter4/negotiation_{condition}/fit.json", condition=NEGOTIATION_MODEL
+            "results/chapter4/negotiation_{condition}/fit.json", condition=NEGOTIATION_MODELS
         ),
         dyadic=motion_logs("dyadic"),
         reported=config["reported"],
-        code=CODE,
     output:
-        CHAPTER4_TABLES,
-        CHAPTER4_COMPARISONS,
+        outputs_of(registry.of_rule("chapter4_tables")),
     params:
-        python=PYTHON,
         label=MOTION_LABEL,
         dyadic=lambda wildcards, input: Path(input.dyadic[0]).parent,
+        code=code("chapter4"),
     conda:
         ENV
     log:
         "logs/chapter4_tables.log",
     shell:
-        "{params.python} -m pipeline chapter4-tables --fits {input.fits}"
-        " --negotiation-fits {input.negotiation} --dyadic-logs {params.dyadic}"
-        " --reported {input.reported} --data-label '{params.label}' --tables-dir reports/tables"
-        " --comparisons-dir reports/comparison 2> {log}"
-        " || (cat {log} >&2; exit 1)"
+        STEP + " chapter4-tables --fits {input.fits} --negotiation-fits {input.negotiation}"
+        " --dyadic-logs {params.dyadic} --reported {input.reported}"
+        " --data-label {params.label:q} --tables-dir reports/tables"
+        " --comparisons-dir reports/comparison " + LOGGED
 
 
 rule chapter4_figures:
@@ -93,23 +94,23 @@ rule chapter4_figures:
         dyadic_logs=motion_logs("dyadic"),
         distance="results/chapter4/distance/fit.json",
         negotiation="results/chapter4/negotiation_distance/fit.json",
-        config="results/config.resolved.yaml",
-        code=CODE,
     output:
-        CHAPTER4_FIGURES,
+        outputs_of(registry.of_rule("chapter4_figures")),
     params:
-        python=PYTHON,
         label=MOTION_LABEL,
         individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
         dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
+        seed=SEED,
+        settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        code=code("chapter4"),
     conda:
         ENV
     log:
         "logs/chapter4_figures.log",
     shell:
-        "{params.python} -m pipeline chapter4-figures"
+        STEP + " chapter4-figures"
         " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
         " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
-        " --config {input.config} --data-label '{params.label}' --figures-dir reports/figures"
-        " 2> {log} || (cat {log} >&2; exit 1)"
+        " --seed {params.seed} --settings {params.settings:q}"
+        " --data-label {params.label:q} --figures-dir reports/figures " + LOGGED

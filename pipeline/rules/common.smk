@@ -1,13 +1,35 @@
-# Shared names for the rules: where the inputs are and how outputs say where they came from.
+# Shared names for the rules: where the inputs are, what each exhibit rule writes, how
+# outputs name their data source, and what each rule's code is (see pipeline/codebase.py).
+import json
+import os
 import sys
 from pathlib import Path
 
 import yaml
 
 from pipeline import registry
+from pipeline.codebase import fingerprint
+from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_MODELS
+from pipeline.ingest.motion import TABLES as MOTION_TABLES
+from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS
+from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
 
-PYTHON = sys.executable
+# Rules call `python` from the environment Snakemake runs in (or the rule's conda env with
+# --use-conda), not an absolute path: a moved checkout or another environment keeps the
+# rules' parameters, so nothing reruns for it.
+os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
 ENV = "../envs/pipeline.yaml"
+PROJECT = Path(workflow.basedir)
+STEP = "python -m pipeline"
+# A job's stderr goes to its log; fd 3 is the console, where long jobs draw progress.
+LOGGED = "3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
+def code(cli_module):
+    """The fingerprint of the code a rule runs: its command-line module's imports."""
+    return fingerprint(PROJECT, f"pipeline.cli.{cli_module}")
+
+
 SEED = config["seed"]
 SYNTHETIC_HRC = config["input"]["hrc"] == "synthetic"
 
@@ -16,52 +38,43 @@ if SYNTHETIC_HRC:
     HRC_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
     TARGETS = config["synthetic"]["hrc"]["targets"]
     DATA_LABEL = f"synthetic cohort, seed {SEED}"
-    CAR_ORDERS = [yaml.safe_load(Path(TARGETS).read_text()).get("car", {}).get("orders")]
-    CAR_ORDERS = [p for p in CAR_ORDERS if p]  # Table 6.1, read by the synthetic cohort
+    CAR_ORDERS = yaml.safe_load(Path(TARGETS).read_text()).get("car", {}).get("orders")
 else:
     HRC_CHARACTERS = config["input"]["hrc"]["characters"]
     HRC_QUESTIONNAIRE = config["input"]["hrc"]["questionnaire"]
     TARGETS = None
     DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
 
-# Rules call the package through the shell, so Snakemake cannot see code changes by itself:
-# one job fingerprints the package's sources and data, and every job depends on it.
-PROJECT = Path(workflow.basedir)
-SOURCES = sorted(
-    str(p)
-    for pattern in (
-        "analysis/*.py", "analysis/data/*.csv", "dnf_core/*.py", "pipeline/*.py", "pipeline/*.yaml"
-    )
-    for p in PROJECT.glob(pattern)
-)
-CODE = "results/code_fingerprint.txt"
-
 if config["input"]["interviews"] == "synthetic":
     INTERVIEWS = "data/raw/synthetic/interviews.csv"
 else:
     INTERVIEWS = config["input"]["interviews"]
 
-TABLES = list(registry.generic_tables())  # built by the generic `table` rule
-COMPARED_TABLES = list(registry.tables())  # every registry table has a comparison CSV
-FIGURES = list(registry.figures())
-FIGURE_OUTPUTS = [f"reports/figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf")]
-TABLE_OUTPUTS = [f"reports/tables/{t}.{ext}" for t in TABLES for ext in ("md", "tex", "csv")]
+
+def outputs_of(entries):
+    return [path for e in entries.values() for path in registry.outputs(e)]
 
 
+TABLES = list(registry.generic_tables())
+FIGURES = list(registry.generic_figures())
+TABLE_OUTPUTS = outputs_of(registry.generic_tables())
+FIGURE_OUTPUTS = outputs_of(registry.generic_figures())
+EXHIBIT_OUTPUTS = outputs_of(registry.tables() | registry.figures())
+COMPARISONS = [
+    f"reports/comparison/{t}.csv" for t, e in registry.tables().items() if registry.compared(e)
+]
+DATASETS = {
+    "interviews": INTERVIEWS,
+    "characters": HRC_CHARACTERS,
+    "measures": "results/hrc/participant_measures.csv",
+    "car": "results/hrc/car_trials.csv",
+}
 
-def table_data(wildcards):
-    """The dataset a registry table is built from."""
-    dataset = registry.entry(wildcards.table).get("dataset", "measures")
-    return {
-        "interviews": INTERVIEWS,
-        "characters": HRC_CHARACTERS,
-        "measures": "results/hrc/participant_measures.csv",
-        "car": "results/hrc/car_trials.csv",
-    }[dataset]
 
-
-def table_dataset(wildcards):
-    return registry.entry(wildcards.table).get("dataset", "measures")
+def exhibit_data(wildcards):
+    """The dataset a generic table or figure is built from."""
+    name = wildcards.get("table") or wildcards.get("figure")
+    return DATASETS[registry.entry(name).get("dataset", "measures")]
 
 
 wildcard_constraints:
@@ -69,10 +82,7 @@ wildcard_constraints:
     figure="|".join(FIGURES),
 
 
-# Motion logs of Chapter 4: where they are and what the motion rules make.
-MOTION_TABLES = ["samples", "blocks", "picks", "participants"]
-MOTION_EXPERIMENTS = ["individual", "dyadic"]
-MOTION_CONDITIONS = ["distance", "colour", "colour_distance", "uninstructed"]
+# Motion logs of Chapter 4: where they are and how their exhibits name them.
 SYNTHETIC_MOTION = config["input"]["motion"] == "synthetic"
 
 if SYNTHETIC_MOTION:
@@ -88,41 +98,20 @@ def motion_logs(experiment):
 
 
 ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
-MOTION_OUTPUTS = (
-    [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
-    + [f"reports/tables/table_motion_{t}.{x}" for t in ("cohort", "demographics")
-       for x in ("md", "tex", "csv")]
-    + [f"reports/figures/fig_motion_{c}.{x}" for c in MOTION_CONDITIONS for x in ("png", "pdf")]
-)
+FIT_INPUTS = [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
 
-
-# Chapter 4 model fits and their tables: individual models, then the negotiation layer per
-# dyadic condition on top of the individual model it extends.
-CHAPTER4_MODELS = ["distance", "colour_distance"]
-NEGOTIATION_MODEL = {"distance": "distance", "colour": "colour_distance",
-                     "colour_distance": "colour_distance"}
-CHAPTER4_TABLE_IDS = [
-    t for t, e in registry.tables().items() if e.get("rule") == "chapter4_tables"
-]
-CHAPTER4_TABLES = [
-    f"reports/tables/{t}.{x}" for t in CHAPTER4_TABLE_IDS for x in ("md", "tex", "csv")
-]
-CHAPTER4_COMPARISONS = [f"reports/comparison/{t}.csv" for t in CHAPTER4_TABLE_IDS]
-CHAPTER4_FIGURES = [
-    f"reports/figures/{f}.{x}" for f in ("fig_3_4", "fig_4_3", "fig_4_4", "fig_4_5")
-    for x in ("png", "pdf")
-] + ["reports/figures/anim_trial_distance.gif"]
-CHAPTER4_OUTPUTS = CHAPTER4_TABLES + CHAPTER4_FIGURES + [
+# Chapter 4 fits: the config values a fit uses (the chosen GA profile resolved).
+_CHAPTER4 = config["chapter4"]
+CHAPTER4_SETTINGS = {
+    "profile": _CHAPTER4["profile"],
+    "ga": _CHAPTER4["profiles"][_CHAPTER4["profile"]],
+    "grid_cell_m": _CHAPTER4["grid_cell_m"],
+    "train_share": _CHAPTER4["train_share"],
+    "substeps": _CHAPTER4["substeps"],
+    "negotiation_training": _CHAPTER4["negotiation_training"],
+}
+FITS = [
     f"results/chapter4/{m}/{f}"
-    for m in CHAPTER4_MODELS + [f"negotiation_{c}" for c in NEGOTIATION_MODEL]
+    for m in [*INDIVIDUAL_MODELS, *(f"negotiation_{c}" for c in NEGOTIATION_MODELS)]
     for f in ("fit.json", "replay.parquet")
 ]
-
-# What the report shows for Chapter 4 beside its registry tables (built outside the registry).
-CHAPTER4_REPORT_TABLES = [
-    f"reports/tables/{t}.md" for t in ("table_motion_cohort", "table_motion_demographics")
-]
-CHAPTER4_REPORT_FIGURES = [
-    f"reports/figures/{f}.png"
-    for f in ("fig_3_4", "fig_4_3", "fig_4_4", "fig_4_5")
-] + [f"reports/figures/fig_motion_{c}.png" for c in MOTION_CONDITIONS]

@@ -1,37 +1,4 @@
-# HRC experiments of Chapter 5: the synthetic cohort (default) and per-participant measures.
-
-
-rule code_fingerprint:
-    input:
-        SOURCES,
-    output:
-        CODE,
-    params:
-        python=PYTHON,
-    conda:
-        ENV
-    log:
-        "logs/code_fingerprint.log",
-    shell:
-        "{params.python} -m pipeline fingerprint {input} --names-only --out {output} 2> {log}"
-        " || (cat {log} >&2; exit 1)"
-
-
-rule resolved_config:
-    output:
-        "results/config.resolved.yaml",
-    params:
-        config=config,
-    log:
-        "logs/resolved_config.log",
-    conda:
-        ENV
-    run:
-        import yaml
-
-        from pipeline.io import write_text
-
-        write_text(output[0], yaml.safe_dump(params.config, sort_keys=False))
+# HRC experiments of Chapters 5-6: the synthetic cohort (default) and per-participant measures.
 
 
 if SYNTHETIC_HRC:
@@ -39,25 +6,24 @@ if SYNTHETIC_HRC:
     rule synthetic_hrc:
         input:
             targets=TARGETS,
-            orders=CAR_ORDERS,
-            code=CODE,
+            orders=[CAR_ORDERS] if CAR_ORDERS else [],
         output:
             characters=HRC_CHARACTERS,
             questionnaire=HRC_QUESTIONNAIRE,
         params:
-            python=PYTHON,
             seed=SEED,
             n=config["synthetic"]["hrc"]["n_participants"],
             rho=config["synthetic"]["hrc"]["within_subject_correlation"],
+            orders=f"--orders {CAR_ORDERS}" if CAR_ORDERS else "",
+            code=code("synthesise"),
         conda:
-            ENV,
+            ENV
         log:
             "logs/synthetic_hrc.log",
         shell:
-            "{params.python} -m pipeline synthesise-hrc --targets {input.targets} --seed {params.seed}"
-            " --n-participants {params.n} --correlation {params.rho}"
-            " --characters {output.characters} --questionnaire {output.questionnaire}"
-            " 2> {log} || (cat {log} >&2; exit 1)"
+            STEP + " synthesise-hrc --targets {input.targets} {params.orders}"
+            " --seed {params.seed} --n-participants {params.n} --correlation {params.rho}"
+            " --characters {output.characters} --questionnaire {output.questionnaire} " + LOGGED
 
 
 if config["input"]["interviews"] == "synthetic":
@@ -65,39 +31,36 @@ if config["input"]["interviews"] == "synthetic":
     rule synthetic_interviews:
         input:
             targets=config["synthetic"]["hrc"]["targets"],
-            code=CODE,
         output:
             INTERVIEWS,
         params:
-            python=PYTHON,
             seed=SEED,
             n=config["synthetic"]["hrc"]["n_participants"],
             agreement=config["synthetic"]["interviews"]["agreement"],
+            code=code("synthesise"),
         conda:
             ENV
         log:
             "logs/synthetic_interviews.log",
         shell:
-            "{params.python} -m pipeline synthesise-interviews --targets {input.targets}"
-            " --seed {params.seed} --n-participants {params.n} --agreement {params.agreement}"
-            " --out {output} 2> {log} || (cat {log} >&2; exit 1)"
+            STEP + " synthesise-interviews --targets {input.targets} --seed {params.seed}"
+            " --n-participants {params.n} --agreement {params.agreement} --out {output} "
+            + LOGGED
 
 
 rule hrc_measures:
     input:
         characters=HRC_CHARACTERS,
         questionnaire=HRC_QUESTIONNAIRE,
-        code=CODE,
     output:
         measures="results/hrc/participant_measures.csv",
         car="results/hrc/car_trials.csv",
     params:
-        python=PYTHON,
+        code=code("measure"),
     conda:
-        ENV,
+        ENV
     log:
         "logs/hrc_measures.log",
     shell:
-        "{params.python} -m pipeline measures --characters {input.characters}"
-        " --questionnaire {input.questionnaire} --out {output.measures} --car-out {output.car}"
-        " 2> {log} || (cat {log} >&2; exit 1)"
+        STEP + " measures --characters {input.characters} --questionnaire {input.questionnaire}"
+        " --out {output.measures} --car-out {output.car} " + LOGGED

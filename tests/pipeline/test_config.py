@@ -13,8 +13,31 @@ def good(root):
 
 
 def test_shipped_configs_are_valid(root):
-    for name in ("config.yaml", "test.yaml"):
-        config.load(root / "config" / name)
+    config.load(root / "config" / "config.yaml")
+    for overlay in ("test.yaml", "thesis_profile.yaml"):
+        config.load(root / "config" / "config.yaml", root / "config" / overlay)
+
+
+def test_an_overlay_states_only_what_differs(root):
+    base = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    overlay = yaml.safe_load((root / "config" / "test.yaml").read_text())
+    merged = config.load(root / "config" / "config.yaml", root / "config" / "test.yaml")
+    assert merged["seed"] == overlay["seed"] != base["seed"]
+    assert merged["synthetic"]["motion"]["dyads_per_condition"] == 3
+    # keys the overlay leaves out keep the base's values, inside a section it changes too
+    assert merged["synthetic"]["motion"]["adherence"] == base["synthetic"]["motion"]["adherence"]
+    assert merged["bayes"] == base["bayes"]
+
+    def leaves(node, prefix=()):
+        for key, value in node.items():
+            if isinstance(value, dict):
+                yield from leaves(value, (*prefix, key))
+            else:
+                yield (*prefix, key), value
+
+    base_leaves = dict(leaves(base))
+    repeated = [k for k, v in leaves(overlay) if base_leaves.get(k) == v]
+    assert not repeated, f"test.yaml repeats config.yaml's values at {repeated}"
 
 
 @pytest.mark.parametrize(

@@ -1,0 +1,192 @@
+"""Fitting and scoring the policy models on the motion logs (Sections 4.6-4.8).
+
+- split: a seeded random 2/3 of the participants (dyads) train, the rest test;
+- fit: the GA of `dnf_core.genetic` over the nine field parameters within BOUNDS, the
+  whole population replayed in one batched call per chunk, chunks spread over threads;
+- score: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
+  says; beside it two baselines on the same samples: the on-table block nearest the wrist,
+  and the block most often grasped next in the training samples.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from threadpoolctl import threadpool_limits
+
+from dnf_core.genetic import GASettings, GAState, fit
+from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, replay_error
+from pipeline.chapter4.scenes import TrialIndex
+from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
+
+# Search box of each parameter (field cells for widths, steps for tau). The thesis does not
+# give its bounds; these keep a 27 x 40 field able to form one peak per block.
+BOUNDS = {
+    "tau": (1.0, 20.0),
+    "h": (-10.0, -0.5),
+    "c_e": (0.0, 40.0),
+    "s_e": (0.5, 6.0),
+    "c_i": (0.0, 40.0),
+    "s_i": (1.0, 15.0),
+    "beta": (0.5, 10.0),
+    "c_gi": (-1.0, 0.0),
+    "s_w": (0.5, 10.0),
+}
+
+
+def split_groups(groups: list[str], seed: int, train_share: float) -> dict[str, str]:
+    """'train' or 'test' per group: a seeded random train_share of them train (Section 4.6)."""
+    order = np.random.default_rng(seed).permutation(sorted(groups))
+    n_train = int(round(train_share * len(order)))
+    return {g: ("train" if k < n_train else "test") for k, g in enumerate(order)}
+
+
+def style_balanced_trials(
+    frame: pd.DataFrame,
+    split: dict[str, str],
+    styles: pd.Series,
+    per_style: dict[str, int],
+    seed: int,
+) -> pd.DataFrame:
+    """Section 4.6's negotiation training set: per_style[style] trials of training dyads
+    acting mainly in that style ("3 trials with participants having mainly serial actions
+    and 3 ... parallel"), drawn at random, seeded. A style with too few trials lends its
+    shortfall to the other. Returns the chosen trials: group, trial, style."""
+    trials = frame.loc[frame["group"].map(split) == "train", ["group", "trial"]]
+    trials = trials.drop_duplicates().sort_values(["group", "trial"], ignore_index=True)
+    trials["style"] = trials["group"].map(styles)
+    if trials["style"].isna().any():
+        missing = sorted(trials.loc[trials["style"].isna(), "group"].unique())
+        raise ValueError(f"no serial/parallel style for training dyads {missing}")
+    rng = np.random.default_rng(seed)
+    shuffled = {
+        style: trials[trials["style"] == style].iloc[rng.permutation(n)]
+        for style, n in trials["style"].value_counts().sort_index().items()
+    }
+    wanted = {style: min(n, len(shuffled.get(style, ()))) for style, n in per_style.items()}
+    spare = sum(per_style.values()) - sum(wanted.values())
+    for style in sorted(wanted):  # shortfalls filled from the other style's remaining trials
+        extra = min(spare, len(shuffled.get(style, ())) - wanted[style])
+        wanted[style] += extra
+        spare -= extra
+    chosen = [shuffled[s].iloc[:n] for s, n in sorted(wanted.items()) if n]
+    return pd.concat(chosen, ignore_index=True) if chosen else trials.iloc[:0]
+
+
+def negotiation_training(
+    index: TrialIndex, split: dict[str, str], logs_dir: Path, settings
+) -> pd.DataFrame | None:
+    """The trials the negotiation layer trains on: with settings.negotiation_training
+    = {serial: n, parallel: m}, Section 4.6's style-balanced few (styles measured from the
+    dyadic logs' wrists), drawn with settings.seed; None for every trial of the training
+    dyads."""
+    per_style = settings.negotiation_training
+    if per_style is None:
+        return None
+    logs = read_motion_logs(log_paths(logs_dir))
+    samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
+    styles = dyad_styles(dyad_trial_interaction(samples, logs["blocks"], logs["picks"]))
+    return style_balanced_trials(index.frame, split, styles, per_style, settings.seed)
+
+
+def trial_rows(index: TrialIndex, trials: pd.DataFrame) -> np.ndarray:
+    """Rows of a Scenes batch (every agent) whose (group, trial) is among trials."""
+    keys = pd.MultiIndex.from_frame(index.frame[["group", "trial"]])
+    return np.flatnonzero(keys.isin(pd.MultiIndex.from_frame(trials[["group", "trial"]])))
+
+
+def as_params(vectors: np.ndarray) -> dict[str, np.ndarray]:
+    """(P, 9) GA genes -> the parameter dict of dnf_core.policies."""
+    return {name: vectors[:, k] for k, name in enumerate(PARAMETERS)}
+
+
+@dataclass(frozen=True)
+class FitSettings:
+    ga: GASettings
+    substeps: int = 1
+    workers: int = 2
+    negotiation: bool = False
+    buckets: int = 4  # trials replayed in groups of similar length
+    stimuli: StimulusSettings = StimulusSettings()
+
+
+def fit_policy(
+    scenes: Scenes,
+    settings: FitSettings,
+    resume: GAState | None = None,
+    on_generation: Callable[[GAState], None] | None = None,
+) -> GAState:
+    """Minimise Eq 4.5's error over the training scenes."""
+
+    def objective(genes: np.ndarray) -> np.ndarray:
+        return replay_error(
+            as_params(genes),
+            scenes,
+            settings.buckets,
+            substeps=settings.substeps,
+            stimuli=settings.stimuli,
+            negotiation=settings.negotiation,
+        )
+
+    bounds = np.array([BOUNDS[p] for p in PARAMETERS])
+    ga = dataclasses.replace(settings.ga, chunks=settings.workers)
+    # One BLAS thread per worker (set once for the process: the limit is global): threads on
+    # top of a multi-threaded BLAS oversubscribe the cores (benchmarks/bench_policy_fit.py).
+    blas = threadpool_limits(1) if settings.workers > 1 else contextlib.nullcontext()
+    with blas, ThreadPoolExecutor(max_workers=settings.workers) as executor:
+        return fit(
+            objective, bounds, ga, executor=executor, resume=resume, on_generation=on_generation
+        )
+
+
+def nearest_block(scenes: Scenes) -> np.ndarray:
+    """Baseline: the on-table block nearest the wrist at each sample, (T, S)."""
+    distance = np.linalg.norm(scenes.wrist[:, :, None, :] - scenes.blocks[:, None, :, :], axis=-1)
+    distance = np.where(scenes.present, distance, np.inf)
+    best = distance.argmin(axis=-1) + 1
+    return np.where(scenes.present.any(axis=-1), best, NO_BLOCK)
+
+
+def most_frequent_block(train: Scenes) -> int:
+    """Baseline: the label most often seen in the training samples (blocks only)."""
+    labels = train.labels[train.valid & (train.labels != NO_BLOCK)]
+    return int(np.bincount(labels).argmax())
+
+
+def per_group_accuracy(
+    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, by: tuple[str, ...] = ("group",)
+) -> pd.Series:
+    """Eq 4.6-4.7 per participant or dyad (or, by group and agent, per dyad member), in %
+    (samples pooled over its trials)."""
+    right = ((predictions == scenes.labels) & scenes.valid).sum(axis=1)
+    frame = index.frame.assign(right=right, n=scenes.valid.sum(axis=1))
+    totals = frame.groupby(list(by))[["right", "n"]].sum()
+    return 100 * totals["right"] / totals["n"]
+
+
+def accuracy_summary(
+    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, split: dict[str, str]
+) -> dict[str, dict]:
+    """Per set (train, test, all): mean accuracy over groups and, as the captions of
+    Tables 4.1 and 4.3 say, the SD over participants (dyad members for dyads)."""
+    groups = per_group_accuracy(predictions, scenes, index)
+    people = per_group_accuracy(predictions, scenes, index, ("group", "agent"))
+    person_set = people.index.get_level_values("group").map(split)
+    out = {}
+    for part in ("train", "test", "all"):
+        g = groups if part == "all" else groups[groups.index.map(split) == part]
+        p = people if part == "all" else people[person_set == part]
+        out[part] = {
+            "mean": float(g.mean()),
+            "sd": float(p.std(ddof=1)) if p.size > 1 else None,
+            "n": int(g.size),
+        }
+    return out

@@ -1,0 +1,90 @@
+"""Steps that render Chapter 4's exhibits from the fits: Tables 4.1-4.3, Section 4.9's
+correlations, Figs 3.4 and 4.3-4.5 and a trial animation."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline import registry
+from pipeline.chapter4.result import read_fits
+from pipeline.chapter4.run import Chapter4Settings, prepare
+from pipeline.cli.arguments import json_value
+from pipeline.exhibits.chapter4 import chapter4_tables
+from pipeline.exhibits.chapter4_figures import kernel_shapes, model_figures
+from pipeline.exhibits.figure_files import save_figure
+from pipeline.exhibits.render import write_table
+from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.io import write_csv
+from pipeline.reproduction.compare import compare, read_reported
+
+
+def _tables(args: argparse.Namespace) -> None:
+    """Tables and their comparisons with the printed numbers (kind data: the motion cohort
+    is not calibrated to them)."""
+    fits = read_fits(args.fits)
+    negotiation = read_fits(args.negotiation_fits)
+    participants = read_motion_logs(log_paths(args.dyadic_logs))["participants"]
+    reported = read_reported(args.reported)
+    for table_id, built in chapter4_tables(fits, negotiation, participants, reported).items():
+        write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)
+        keys = registry.entry(table_id)["reported"]
+        compared = pd.concat([compare(reported, key, built.values) for key in keys])
+        write_csv(Path(args.comparisons_dir) / f"{table_id}.csv", compared)
+
+
+def _figures(args: argparse.Namespace) -> None:
+    settings = Chapter4Settings(seed=args.seed, **args.settings)
+    out = Path(args.figures_dir)
+    save_figure(kernel_shapes(), "fig_3_4", None, out / "fig_3_4")
+    individual = prepare(
+        settings,
+        Path(args.individual_fit_input),
+        Path(args.individual_logs),
+        "distance",
+        False,
+        False,
+    )
+    dyadic = prepare(
+        settings, Path(args.dyadic_fit_input), Path(args.dyadic_logs), "distance", False, True
+    )
+    fits = read_fits([args.distance_fit, args.negotiation_fit])
+    figures = model_figures(
+        individual,
+        fits["distance"],
+        dyadic,
+        fits["negotiation_distance"],
+        out / "anim_trial_distance.gif",
+    )
+    for figure_id, (fig, detail) in figures.items():
+        save_figure(fig, figure_id, args.data_label, out / figure_id, detail)
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("chapter4-tables", help="Tables 4.1-4.3 and Section 4.9 from the fits")
+    p.add_argument("--fits", nargs="+", required=True, help="individual fit JSON files")
+    p.add_argument("--negotiation-fits", nargs="+", required=True, help="negotiation fit JSONs")
+    p.add_argument("--dyadic-logs", required=True, help="dyadic log directory (participants)")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--data-label", required=True, help="data source named in the captions")
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
+    p.set_defaults(func=_tables)
+
+    p = sub.add_parser("chapter4-figures", help="Figs 3.4, 4.3-4.5 and a trial animation")
+    for name, what in (
+        ("individual-fit-input", "individual fit_input.parquet"),
+        ("individual-logs", "individual log directory"),
+        ("dyadic-fit-input", "dyadic fit_input.parquet"),
+        ("dyadic-logs", "dyadic log directory"),
+        ("distance-fit", "fit JSON of the Distance model"),
+        ("negotiation-fit", "fit JSON of the negotiation layer, Distance condition"),
+        ("data-label", "data source named in the captions"),
+        ("figures-dir", "output directory"),
+    ):
+        p.add_argument(f"--{name}", required=True, help=what)
+    p.add_argument("--seed", type=int, required=True, help="the run's seed (the split)")
+    p.add_argument("--settings", type=json_value, required=True, help="JSON, as for fit-policy")
+    p.set_defaults(func=_figures)

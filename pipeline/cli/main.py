@@ -1,0 +1,63 @@
+"""The `hrc-pipeline` entry point: every step's subcommand (`python -m pipeline` too)."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from pipeline.errors import InputError
+
+# The module of pipeline.cli that holds each command. A step imports only its own module
+# (a job starts in a second, not after importing every library the pipeline uses);
+# `--help` imports them all.
+COMMANDS = {
+    "synthesise-hrc": "synthesise",
+    "synthesise-interviews": "synthesise",
+    "synthesise-motion": "synthesise",
+    "measures": "measure",
+    "motion-fit-input": "measure",
+    "fit-policy": "fit",
+    "fit-negotiation": "fit",
+    "chapter4-tables": "chapter4",
+    "chapter4-figures": "chapter4",
+    "motion-summary": "motion",
+    "motion-figure": "motion",
+    "table": "tables",
+    "figure": "tables",
+    "ledger": "ledger",
+    "report": "report",
+    "summary": "report",
+    "manifest": "tools",
+    "check-config": "tools",
+    "exhibits": "tools",
+}
+
+
+def parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser of every command, or of one command's module only."""
+    top = argparse.ArgumentParser(
+        prog="hrc-pipeline",
+        description="Steps of the thesis reproduction pipeline. Normally run through "
+        "Snakemake (see README: `make reproduce`); each step can also be run alone.",
+    )
+    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    modules = [COMMANDS[command]] if command in COMMANDS else dict.fromkeys(COMMANDS.values())
+    for name in modules:
+        importlib.import_module(f"pipeline.cli.{name}").add_commands(sub)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    args = parser(argv[0] if argv else None).parse_args(argv)
+    try:
+        args.func(args)
+    except InputError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

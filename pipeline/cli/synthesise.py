@@ -1,0 +1,82 @@
+"""Steps that write the seeded synthetic cohorts (the embedded default input)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from pipeline.cli.arguments import json_value
+from pipeline.ingest.motion import TABLES, write_parquet
+from pipeline.io import write_csv
+from pipeline.synthetic.cohort import simulate_cohort
+from pipeline.synthetic.interviews import simulate_interviews
+from pipeline.synthetic.motion import motion_settings, simulate_motion
+from pipeline.task_geometry import EXPERIMENTS
+
+
+def _hrc(args: argparse.Namespace) -> None:
+    targets = yaml.safe_load(Path(args.targets).read_text())
+    orders = pd.read_csv(args.orders) if args.orders else None
+    characters, questionnaire = simulate_cohort(
+        targets, orders, args.n_participants, args.correlation, args.seed
+    )
+    write_csv(args.characters, characters)
+    write_csv(args.questionnaire, questionnaire)
+
+
+def _interviews(args: argparse.Namespace) -> None:
+    targets = yaml.safe_load(Path(args.targets).read_text())["interviews"]
+    write_csv(
+        args.out, simulate_interviews(targets, args.n_participants, args.agreement, args.seed)
+    )
+
+
+def _motion(args: argparse.Namespace) -> None:
+    tables = simulate_motion(args.experiment, args.seed, motion_settings(args.settings))
+    for name in TABLES:
+        write_parquet(Path(args.out_dir) / f"{name}.parquet", tables[name])
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("synthesise-hrc", help="write the seeded synthetic HRC cohort (Ch. 5-6)")
+    p.add_argument("--targets", required=True, help="calibration targets YAML")
+    p.add_argument("--orders", help="Table 6.1's trial orders CSV (for the car task)")
+    p.add_argument("--n-participants", type=int, required=True, help="per experiment")
+    p.add_argument(
+        "--correlation",
+        type=float,
+        required=True,
+        help="within-subject correlation of the two conditions",
+    )
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--characters", required=True, help="output hrc_characters.csv")
+    p.add_argument("--questionnaire", required=True, help="output questionnaire_items.csv")
+    p.set_defaults(func=_hrc)
+
+    p = sub.add_parser("synthesise-interviews", help="write the seeded synthetic interview codes")
+    p.add_argument("--targets", required=True, help="calibration targets YAML (interviews key)")
+    p.add_argument("--n-participants", type=int, required=True, help="per experiment")
+    p.add_argument(
+        "--agreement",
+        type=float,
+        required=True,
+        help="chance a Q3 answer follows the Q2 answer where counts allow",
+    )
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out", required=True, help="output interviews.csv")
+    p.set_defaults(func=_interviews)
+
+    p = sub.add_parser("synthesise-motion", help="write the seeded synthetic motion logs (Ch. 4)")
+    p.add_argument("--experiment", required=True, choices=EXPERIMENTS)
+    p.add_argument(
+        "--settings",
+        type=json_value,
+        required=True,
+        help="the config's synthetic.motion section as JSON (keys of MotionSettings)",
+    )
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--out-dir", required=True, help="directory for the four Parquet tables")
+    p.set_defaults(func=_motion)

@@ -1,0 +1,82 @@
+"""Steps of the generic registry rules: one table (with its comparison) or one figure."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from pipeline import registry
+from pipeline.cli.arguments import json_value
+from pipeline.errors import InputError
+from pipeline.exhibits.build import build
+from pipeline.exhibits.figure_files import save_figure
+from pipeline.exhibits.figures import draw
+from pipeline.exhibits.render import write_table
+from pipeline.ingest.hrc import HRC_CHARACTERS_SCHEMA, INTERVIEWS_SCHEMA, read_validated
+from pipeline.io import write_csv
+from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
+
+DATASETS = ("measures", "interviews", "characters", "car")
+
+
+def _data(dataset: str, path: Path) -> pd.DataFrame:
+    if dataset == "interviews":
+        return read_validated(path, INTERVIEWS_SCHEMA)
+    if dataset == "characters":
+        return read_validated(path, HRC_CHARACTERS_SCHEMA)
+    return pd.read_csv(path)
+
+
+def _table(args: argparse.Namespace) -> None:
+    entry = registry.entry(args.id)
+    if "rule" in entry:
+        raise InputError(f"table {args.id} is built by the {entry['rule']} step, not `table`")
+    dataset = entry.get("dataset", "measures")
+    built = build(entry, {dataset: _data(dataset, Path(args.data))}, args.alpha, args.options)
+    write_table(args.id, built, args.data_label, Path(args.prefix))
+    targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
+    reported = read_reported(args.reported)
+    constructed = calibrated_rows(targets, entry["reported"])
+    write_csv(args.comparison, compare(reported, entry["reported"], built.values, constructed))
+
+
+def _figure(args: argparse.Namespace) -> None:
+    entry = registry.entry(args.id)
+    fig = draw(entry, pd.read_csv(args.data))
+    save_figure(fig, args.id, args.data_label, Path(args.prefix))
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
+    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.generic_tables())}")
+    p.add_argument(
+        "--data",
+        required=True,
+        help="the entry's dataset: participant_measures.csv (default), interviews.csv, "
+        "hrc_characters.csv or car_trials.csv",
+    )
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--alpha", type=float, required=True, help="JB significance level")
+    p.add_argument(
+        "--options",
+        type=json_value,
+        default={},
+        help="JSON: the config sections the entry names (and the seed if it is seeded)",
+    )
+    p.add_argument("--data-label", required=True, help="data source named in the caption")
+    p.add_argument("--targets", help="synthetic targets YAML: marks by-construction numbers")
+    p.add_argument("--prefix", required=True, help="output stem, e.g. reports/tables/table_5_1")
+    p.add_argument("--comparison", required=True, help="output comparison CSV")
+    p.set_defaults(func=_table)
+
+    p = sub.add_parser("figure", help="draw one registry figure as PNG and PDF")
+    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.generic_figures())}")
+    p.add_argument(
+        "--data", required=True, help="participant_measures.csv, or car_trials.csv (car task)"
+    )
+    p.add_argument("--data-label", required=True, help="data source named in the caption")
+    p.add_argument("--prefix", required=True, help="output stem, e.g. reports/figures/fig_5_2")
+    p.set_defaults(func=_figure)

@@ -1,0 +1,1 @@
+"""Exhibits: the table type, the builders per chapter, rendering, and the figures."""

@@ -1,0 +1,50 @@
+"""Build one registry table (pipeline/registry.yaml) with the builder its entry names."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+
+import pandas as pd
+
+from pipeline.constants import HRC_CONDITIONS
+from pipeline.exhibits import chapter5, chapter6
+from pipeline.exhibits.table import BuiltTable
+
+BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
+    "anova": chapter5.anova,
+    "attitudes": chapter5.attitudes,
+    "bayes_estimation": chapter5.bayes_estimation,
+    "bayes_rope": chapter5.bayes_rope,
+    "conflict_counts": chapter5.conflict_counts,
+    "conflict_proportions": chapter5.conflict_proportions,
+    "descriptives": chapter5.descriptives,
+    "interview_crosstab": chapter5.interview_crosstab,
+    "normality_effect": chapter5.normality_effect,
+    "time_per_block": chapter5.time_per_block,
+    "within_subject": chapter5.within_subject,
+    "car_orders": chapter6.orders,
+    "car_by_position": chapter6.by_position,
+    "car_order_anova": chapter6.order_anova,
+    "car_mixed_order": chapter6.mixed_order,
+}
+
+
+def build(
+    entry: Mapping, data: Mapping[str, pd.DataFrame], alpha: float, options: Mapping = ()
+) -> BuiltTable:
+    """Build one registry entry from its dataset ("measures" unless the entry names
+    another), with the entry's own options and the run's `options` (the config sections
+    the entry names, and the seed for seeded entries) as keyword arguments."""
+    experiment = entry["experiment"]
+    if experiment not in HRC_CONDITIONS:
+        raise ValueError(f"unknown experiment {experiment!r} in registry entry {entry['id']}")
+    try:
+        builder = BUILDERS[entry["builder"]]
+    except KeyError:
+        raise KeyError(
+            f"registry entry {entry['id']}: unknown builder {entry['builder']!r}; "
+            f"known: {', '.join(BUILDERS)}"
+        ) from None
+    frame = data[entry.get("dataset", "measures")]
+    kwargs = dict(entry.get("options", {})) | dict(options)
+    return builder(frame, experiment, list(entry.get("measures", [])), alpha, **kwargs)

@@ -1,0 +1,211 @@
+"""Figures of Chapters 3-4: kernel shapes (Fig 3.4), activation snapshots over the table top
+(Figs 4.3-4.5) and an animation of one trial's field, which the thesis could only describe.
+
+Snapshots replay one recorded trial through the fitted model and show the own field's
+activation over the table, the blocks still on it, the wrist (a dot), the upper torso (an
+ellipse at the participant's side of the table) and the block the model predicts.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib import animation  # noqa: E402
+from matplotlib.colors import TwoSlopeNorm  # noqa: E402
+from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
+
+from dnf_core.elements import MixtureKernel  # noqa: E402
+from dnf_core.policies import Scenes, record_activation, replay  # noqa: E402
+from pipeline.chapter4.moments import (  # noqa: E402
+    first_test_rows,
+    individual_moments,
+    joint_moment,
+)
+from pipeline.chapter4.result import FitResult  # noqa: E402
+from pipeline.chapter4.run import FitJob  # noqa: E402
+from pipeline.io import atomic_path  # noqa: E402
+from pipeline.task_geometry import BLOCK_IDS, BLOCK_SIZE_M, COLOUR_OF_BLOCK, TABLE_SIZE_M  # noqa: E402
+
+# Fig 3.4's three regimes, in the parameters of Eq 4.2 (cells; the same values the dnf_core
+# behaviour tests show selecting, holding a memory and detecting).
+KERNEL_REGIMES = {
+    "working memory": ({"c_e": 25, "s_e": 4, "c_i": 0, "s_i": 10, "c_gi": -0.2}, "green"),
+    "detection": ({"c_e": 8, "s_e": 4, "c_i": 8, "s_i": 8, "c_gi": 0.0}, "blue"),
+    "selection": ({"c_e": 20, "s_e": 4, "c_i": 0, "s_i": 10, "c_gi": -1.0}, "red"),
+}
+TORSO_M = (0.36, 0.16)  # assumed width and depth of the upper-torso ellipse
+EXTENT = (-TABLE_SIZE_M[0] / 2, TABLE_SIZE_M[0] / 2, -TABLE_SIZE_M[1] / 2, TABLE_SIZE_M[1] / 2)
+
+
+def kernel_shapes(size: int = 101) -> plt.Figure:
+    """Fig 3.4: each kernel's response to a unit impulse at the centre of a 1D field."""
+    fig, ax = plt.subplots(figsize=(6.5, 3.8))
+    impulse = np.zeros((1, 1, size))
+    impulse[..., size // 2] = 1.0
+    x = np.arange(size) - size // 2
+    for label, (params, colour) in KERNEL_REGIMES.items():
+        kernel = MixtureKernel(
+            name=label, shape=(size,), circular=False, normalized=False, **params
+        )
+        w = MixtureKernel.apply(kernel.init(1, 1, float), impulse)[0, 0]
+        ax.plot(x, w, color=colour, lw=1.8, label=label)
+    ax.axhline(0, color="0.5", lw=0.6)
+    ax.set_xlabel("distance from the active cell (cells)")
+    ax.set_ylabel("interaction w(x)")
+    ax.legend(frameon=True)
+    return fig
+
+
+def _table(
+    ax: plt.Axes, scenes: Scenes, blocks_xy, row: int, sample: int, activation, prediction: int
+):
+    """The activation image over the table and the blocks still on it (prediction outlined)."""
+    low, high = min(float(activation.min()), -1.0), max(float(activation.max()), 1.0)
+    image = ax.imshow(
+        activation,
+        origin="lower",
+        extent=EXTENT,
+        cmap="RdBu_r",
+        norm=TwoSlopeNorm(vmin=low, vcenter=0.0, vmax=high),  # white = the threshold u = 0
+    )
+    for k, block in enumerate(BLOCK_IDS):
+        if not scenes.present[row, sample, k]:
+            continue
+        x, y = blocks_xy[row, k]
+        chosen = block == prediction
+        ax.add_patch(
+            Rectangle(
+                (x - BLOCK_SIZE_M / 2, y - BLOCK_SIZE_M / 2),
+                BLOCK_SIZE_M,
+                BLOCK_SIZE_M,
+                fc=COLOUR_OF_BLOCK[block],
+                ec="white" if chosen else "black",
+                lw=2.0 if chosen else 0.6,
+            )
+        )
+    return image
+
+
+def _to_table(scenes: Scenes, cells: np.ndarray) -> np.ndarray:
+    """Cell (row, col) -> table (x, y) metres."""
+    rows, cols = scenes.shape
+    x = ((cells[..., 1] + 0.5) / cols - 0.5) * TABLE_SIZE_M[0]
+    y = ((cells[..., 0] + 0.5) / rows - 0.5) * TABLE_SIZE_M[1]
+    return np.stack([x, y], axis=-1)
+
+
+def _decorate(ax, wrist_xy, torso_xy, title):
+    ax.plot(*wrist_xy, "o", ms=7, mfc="white", mec="black")
+    ax.plot([torso_xy[0], wrist_xy[0]], [torso_xy[1], wrist_xy[1]], color="0.85", lw=1.5)
+    ax.add_patch(Ellipse(torso_xy, *TORSO_M, fc="0.8", ec="black", lw=0.8))
+    ax.set_xlim(EXTENT[0], EXTENT[1])
+    ax.set_ylim(EXTENT[2] - 0.15, EXTENT[3] + 0.15)
+    ax.set_aspect("equal")
+    ax.set_title(title, fontsize=9)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+
+
+def _torso(wrist_xy: np.ndarray, side: float) -> np.ndarray:
+    return np.array([np.clip(wrist_xy[0], -0.3, 0.3) * 0.5, side * (TABLE_SIZE_M[1] / 2 + 0.08)])
+
+
+def snapshots(
+    params,
+    scenes: Scenes,
+    panels: list[tuple[int, int, float]],
+    predictions: np.ndarray,
+    negotiation: bool = False,
+) -> plt.Figure:
+    """One panel per (trial row, sample, torso side): the own field after that sample.
+
+    The torso side is -1 for an agent sitting at y < 0 (p1), +1 for y > 0 (p2).
+    """
+    samples = sorted({sample for _, sample, _ in panels})
+    frames = record_activation(params, scenes, samples, negotiation=negotiation)["u"]
+    blocks = _to_table(scenes, scenes.blocks)
+    wrists = _to_table(scenes, scenes.wrist)
+    fig, axes = plt.subplots(
+        1, len(panels), figsize=(5.6 * len(panels), 4.8), squeeze=False, layout="constrained"
+    )
+    for ax, (row, sample, side) in zip(axes[0], panels, strict=True):
+        predicted = int(predictions[row, sample])
+        image = _table(
+            ax, scenes, blocks, row, sample, frames[samples.index(sample), row], predicted
+        )
+        wrist = wrists[row, sample]
+        _decorate(
+            ax,
+            wrist,
+            _torso(wrist, side),
+            f"sample {sample}: predicted block {predicted or 'none'}",
+        )
+    fig.colorbar(image, ax=axes[0].tolist(), shrink=0.8, label="activation u (0 = threshold)")
+    return fig
+
+
+def animate_trial(params, scenes: Scenes, trial: int, predictions: np.ndarray, path, fps: int = 6):
+    """A GIF of the field over one trial, one frame per sample (6.7 Hz after downsampling)."""
+    n = int(scenes.valid[trial].sum())
+    frames = record_activation(params, scenes.subset(np.array([trial])), list(range(n)))["u"][:, 0]
+    blocks = _to_table(scenes, scenes.blocks)
+    wrists = _to_table(scenes, scenes.wrist)
+    fig, ax = plt.subplots(figsize=(6.0, 4.8), layout="constrained")
+
+    def draw(k):
+        ax.clear()
+        _table(ax, scenes, blocks, trial, k, frames[k], int(predictions[trial, k]))
+        label = int(scenes.labels[trial, k]) or "none"
+        _decorate(
+            ax,
+            wrists[trial, k],
+            _torso(wrists[trial, k], -1.0),
+            f"sample {k}: predicted {int(predictions[trial, k]) or 'none'}, next {label}",
+        )
+
+    movie = animation.FuncAnimation(fig, draw, frames=n, interval=1000 / fps)
+    with atomic_path(path) as tmp:
+        movie.save(tmp, writer=animation.PillowWriter(fps=fps))
+    plt.close(fig)
+
+
+def model_figures(
+    individual: FitJob, distance: FitResult, dyadic: FitJob, negotiation: FitResult, gif_path
+) -> dict[str, tuple[plt.Figure, str]]:
+    """Figs 4.3-4.5 from held-out trials, each with the words that say which trial and
+    moment it shows (the registry caption goes before them), and the trial animation
+    written to gif_path."""
+    params = distance.parameter_arrays()
+    predictions = replay(params, individual.scenes)[0]
+    rows = first_test_rows(individual.index.frame, individual.split)
+    row, first, second = individual_moments(individual.scenes, rows)
+    group, trial = individual.index.frame.iloc[row][["group", "trial"]]
+    where = f"Participant {group}, character {trial} (a test participant)"
+    out = {
+        figure_id: (
+            snapshots(params, individual.scenes, [(row, sample, -1.0)], predictions),
+            f"{where}, {text}.",
+        )
+        for figure_id, sample, text in (
+            ("fig_4_3", first, "approaching the first block"),
+            ("fig_4_4", second, "approaching the second block after placing the first"),
+        )
+    }
+    animate_trial(params, individual.scenes, row, predictions, gif_path)
+
+    params = negotiation.parameter_arrays()
+    predictions = replay(params, dyadic.scenes, negotiation=True)[0]
+    pair, sample = joint_moment(dyadic.scenes, first_test_rows(dyadic.index.frame, dyadic.split))
+    panels = [
+        (int(r), sample, -1.0 if a == "p1" else 1.0)
+        for r, a in zip(pair["row"], pair["agent"], strict=True)
+    ]
+    group, trial = pair.iloc[0][["group", "trial"]]
+    out["fig_4_5"] = (
+        snapshots(params, dyadic.scenes, panels, predictions, negotiation=True),
+        f"Dyad {group}, character {trial}, at the moment both wrists move fastest together.",
+    )
+    return out

@@ -1,0 +1,472 @@
+"""Builders of the Chapter 5 / Appendix A tables from per-participant measures.
+
+Each has the signature of ``pipeline.exhibits.build``'s builders: (data, experiment,
+measures, alpha, **options) -> BuiltTable.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from analysis import (
+    anova1,
+    cohens_d,
+    cohens_dz,
+    difference_of_proportions,
+    jarque_bera,
+    tukey_kramer,
+)
+from analysis.bayesian import correlated_ttest
+from analysis.bayesian import normalise as normalise_pair
+from analysis.within_subject import holm, paired_comparison
+from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
+from pipeline.exhibits.table import BuiltTable, anova_records, format_fixed, format_p, long_values
+from pipeline.measures.hrc import paired_values
+
+
+def normality_effect(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Tables 5.1, 5.3, 5.6, 5.8: JB H and p per condition, Cohen's d per measure."""
+    labels = CONDITION_LABELS[experiment]
+    rows, records = [], []
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        first, second = (wide[c].to_numpy() for c in wide.columns)
+        d, dz = cohens_d(first, second), cohens_dz(first, second)
+        records.append((measure, "cohen_d", abs(d.value)))
+        for k, condition in enumerate(wide.columns):
+            jb = jarque_bera(wide[condition].to_numpy(), alpha=alpha)
+            records += [
+                (f"{measure}/{condition}", "jb_h", jb.h),
+                (f"{measure}/{condition}", "jb_p", jb.p_matlab),
+            ]
+            rows.append(
+                {
+                    "Measure": MEASURE_LABELS[measure] if k == 0 else "",
+                    "Condition": labels[condition],
+                    "JB test H": str(jb.h),
+                    "JB test p": format_p(jb.p_matlab, jb.p_bound),
+                    "Cohen d effect size": f"{abs(d.value):.4f}" if k == 0 else "",
+                    "JB statistic": f"{jb.statistic:.4f}",
+                    "p (chi-square)": f"{jb.p_chi2:.4f}",
+                    "d (signed)": f"{d.value:.4f}" if k == 0 else "",
+                    "d_z (paired)": f"{dz.value:.4f}" if k == 0 else "",
+                }
+            )
+    names = list(labels.values())
+    notes = (
+        f"JB p is MATLAB-jbtest-compatible (interpolated Monte-Carlo critical values, clamped to "
+        f"[0.001, 0.5]); H = 1 rejects normality at alpha = {alpha}. 'p (chi-square)' is the "
+        "asymptotic p.",
+        f"Cohen d effect size: |d| with the pooled SD (n-1 weights); 'd (signed)' is "
+        f"{names[0]} minus {names[1]}; d_z divides the mean paired difference by its SD.",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+
+
+def descriptives(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Tables 5.2, 5.4, 5.7, 5.9: mean (STD=sd) per measure and condition."""
+    labels = CONDITION_LABELS[experiment]
+    rows, records = [], []
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        dm, ds = MEASURE_DECIMALS[measure]
+        row = {"Measure": MEASURE_LABELS[measure]}
+        for condition in wide.columns:
+            mean, sd = wide[condition].mean(), wide[condition].std(ddof=1)
+            records += [(measure, f"{condition}/mean", mean), (measure, f"{condition}/sd", sd)]
+            row[labels[condition]] = f"{format_fixed(mean, dm)} (STD={format_fixed(sd, ds)})"
+        rows.append(row)
+    notes = (f"Per-participant values, n = {len(wide)} per condition; STD with n-1.",)
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+
+
+def anova(measures: pd.DataFrame, experiment: str, items: list[str], alpha: float) -> BuiltTable:
+    """Tables A.1-A.16: MATLAB ``anova1`` table of one measure, conditions as groups."""
+    (measure,) = items
+    wide = paired_values(measures, experiment, measure)
+    groups = {c: wide[c].to_numpy() for c in wide.columns}
+    table = anova1(groups).to_frame()
+    tukey = tukey_kramer(groups, alpha=alpha).table.iloc[0]
+    records = anova_records(table)
+    display = table.copy()
+    for col in ("SS", "MS", "F", "Prob>F"):
+        display[col] = [("" if np.isnan(v) else f"{v:.6g}") for v in table[col]]
+    display["df"] = table["df"].astype(int).astype(str)
+    labels = CONDITION_LABELS[experiment]
+    notes = (
+        "One-way ANOVA treating the two conditions as independent groups, as the thesis did "
+        "(each participant saw both conditions).",
+        f"Tukey-Kramer post-hoc, {labels[tukey.group_i]} minus {labels[tukey.group_j]}: "
+        f"difference {tukey.difference:.6g}, {100 * (1 - alpha):g}% interval "
+        f"[{tukey.lower:.6g}, {tukey.upper:.6g}], p = {tukey.p:.6g}.",
+    )
+    return BuiltTable(display, long_values(records), notes)
+
+
+def _codes_label(experiment: str, code: str) -> str:
+    labels = {
+        **CONDITION_LABELS[experiment],
+        "no_preference": "No preference",
+        "no_difference": "No difference",
+        "unreported": "Not reported",
+    }
+    return labels.get(code, code)
+
+
+def interview_crosstab(
+    interviews: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Preference (Q2) by more-like-a-human-partner (Q3) answers, with margins (Section 5.8)."""
+    rows = interviews[interviews["experiment"] == experiment]
+    q2 = rows[rows["question"] == "Q2"].set_index("participant")["code"]
+    q3 = rows[rows["question"] == "Q3"].set_index("participant")["code"]
+    table = pd.crosstab(q2, q3.reindex(q2.index), margins=True, margins_name="Total")
+    records = [("Q2", f"{code}/count", float(n)) for code, n in q2.value_counts().items()]
+    records += [("Q3", f"{code}/count", float(n)) for code, n in q3.value_counts().items()]
+    display = table.rename(
+        index=lambda c: _codes_label(experiment, c), columns=lambda c: _codes_label(experiment, c)
+    )
+    display = (
+        display.astype(str)
+        .reset_index()
+        .rename(columns={"code": "Preferred (Q2) \\ More human-like (Q3)"})
+    )
+    display.columns.name = None
+    notes = (
+        f"Counts of participants, n = {len(q2)}. Rows: Q2 'Which condition did you prefer?'; "
+        "columns: Q3 'Which condition was more like working with a human partner?'.",
+    )
+    return BuiltTable(display, long_values(records), notes)
+
+
+ATTITUDE_COLUMNS = ("Mixed", "Negative", "Neutral", "Positive")  # Table 5.14's A-D
+
+
+def attitudes(
+    interviews: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Tables 5.5 and 5.14: how often each condition was described with each attitude (Q1)."""
+    rows = interviews[(interviews["experiment"] == experiment) & (interviews["question"] == "Q1")]
+    table = pd.crosstab(rows["condition"], rows["code"]).reindex(
+        index=list(HRC_CONDITIONS[experiment]), columns=list(ATTITUDE_COLUMNS), fill_value=0
+    )
+    records = [(c, a, float(table.loc[c, a])) for c in table.index for a in table.columns]
+    display = table.rename(index=CONDITION_LABELS[experiment]).astype(str).reset_index()
+    display.columns = [
+        "Condition",
+        *[f"{chr(65 + i)}: {a}" for i, a in enumerate(ATTITUDE_COLUMNS)],
+    ]
+    notes = (
+        "Q1 answers coded Positive, Negative, Mixed or Neutral, one code per participant "
+        "and condition (Section 5.8).",
+    )
+    return BuiltTable(display, long_values(records), notes)
+
+
+CONFLICT_CATEGORIES = {0: "no_conflicts", 1: "one_conflict", 2: "two_conflicts"}
+CONFLICT_LABELS = {
+    "no_conflicts": "no conflicts",
+    "one_conflict": "one conflict",
+    "two_conflicts": "two conflicts",
+}
+
+
+def _conflict_counts(measures: pd.DataFrame, experiment: str) -> pd.DataFrame:
+    """Participants per condition with 0, 1, 2 conflicts (more than 2 counted apart)."""
+    wide = paired_values(measures, experiment, "conflicts")
+    counts = {c: wide[c].value_counts() for c in wide.columns}
+    frame = pd.DataFrame(
+        {c: [int(counts[c].get(k, 0)) for k in CONFLICT_CATEGORIES] for c in wide.columns},
+        index=list(CONFLICT_CATEGORIES.values()),
+    )
+    more = {c: int((wide[c] > max(CONFLICT_CATEGORIES)).sum()) for c in wide.columns}
+    if any(more.values()):
+        frame.loc["more_conflicts"] = more
+    return frame
+
+
+def conflict_counts(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Table 5.12: number of participants per condition with no, one and two conflicts."""
+    frame = _conflict_counts(measures, experiment)
+    labels = CONDITION_LABELS[experiment]
+    records = [
+        (row, f"{c}/count", float(frame.loc[row, c])) for row in frame.index for c in frame.columns
+    ]
+    display = (
+        frame.rename(index=lambda r: CONFLICT_LABELS.get(r, "more than two"), columns=labels)
+        .astype(str)
+        .reset_index()
+    )
+    display = display.rename(columns={"index": "Number of conflicts"})
+    notes = (
+        f"Participants per condition (n = {int(frame.iloc[:, 0].sum())}); each participant "
+        "counted once per condition by the conflicts over the whole session.",
+    )
+    return BuiltTable(display, long_values(records), notes)
+
+
+def conflict_proportions(
+    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Table 5.13: difference-of-proportion z (Eq 5.1-5.2) per conflict count, with the
+    upper-tail p the thesis prints and the two-sided p."""
+    frame = _conflict_counts(measures, experiment)
+    first, second = frame.columns
+    n1, n2 = int(frame[first].sum()), int(frame[second].sum())
+    rows, records = [], []
+    for category in frame.index:
+        test = difference_of_proportions(
+            int(frame.loc[category, first]), n1, int(frame.loc[category, second]), n2
+        )
+        records += [(category, "z", test.z), (category, "p", test.p_upper)]
+        rows.append(
+            {
+                "Number of Conflicts": CONFLICT_LABELS.get(category, "more than two"),
+                "z": f"{test.z:.4f}",
+                "p": f"{test.p_upper:.3f}",
+                "p (two-sided)": f"{test.p_two_sided:.3f}",
+            }
+        )
+    labels = CONDITION_LABELS[experiment]
+    notes = (
+        f"z compares the share of {labels[first]} participants with that number of conflicts "
+        f"with the share of {labels[second]} participants; p = P(Z > z), one-sided upper "
+        "tail as the thesis prints; the two-sided p is 2 P(Z > |z|).",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+
+
+def within_subject(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    equivalence_bounds: Mapping[str, float],
+) -> BuiltTable:
+    """The thesis's test beside what the within-subject design calls for, per measure:
+    paired t (Holm-corrected across the measures), Wilcoxon signed-rank, repeated-measures
+    ANOVA, and a paired TOST equivalence test with bounds in raw units."""
+    results = {}
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        first, second = (wide[c].to_numpy() for c in wide.columns)
+        results[measure] = paired_comparison(first, second, equivalence_bounds[measure])
+    holm_p = dict(zip(results, holm([r.t_p for r in results.values()]), strict=True))
+    rows, records = [], []
+    for measure, r in results.items():
+        records += [(measure, k, getattr(r, k)) for k in ("anova_f", "anova_p", "t", "t_p", "rm_f")]
+        records.append((measure, "t_p_holm", float(holm_p[measure])))
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Difference": f"{r.mean_difference:.4g}",
+                f"ANOVA F(1, {2 * r.n - 2})": f"{r.anova_f:.3f}",
+                "p (ANOVA)": f"{r.anova_p:.4g}",
+                f"paired t({r.n - 1})": f"{r.t:.3f}",
+                "p (paired t)": f"{r.t_p:.4g}",
+                "p (Holm)": f"{holm_p[measure]:.4g}",
+                "Wilcoxon W": f"{r.wilcoxon_w:g}",
+                "p (Wilcoxon)": f"{r.wilcoxon_p:.4g}",
+                f"RM-ANOVA F(1, {r.n - 1})": f"{r.rm_f:.3f}",
+                "p (RM-ANOVA)": f"{r.rm_p:.4g}",
+                "TOST bound": f"+-{r.tost_bound:g}",
+                "p (TOST)": f"{r.tost_p:.4g}",
+            }
+        )
+    labels = list(CONDITION_LABELS[experiment].values())
+    notes = (
+        f"Difference = {labels[0]} minus {labels[1]}, per participant. The thesis's test is the "
+        "one-way ANOVA treating the conditions as independent groups; the paired tests use each "
+        "participant as their own control.",
+        "Holm correction across the measures of this table (paired t). TOST: both one-sided "
+        "paired t tests against the bounds; p < alpha supports equivalence within the bound. "
+        "Bounds are this project's smallest differences of interest (pipeline/registry.yaml), "
+        "not the thesis's.",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+
+
+def time_per_block(
+    characters: pd.DataFrame, experiment: str, items: list[str], alpha: float
+) -> BuiltTable:
+    """Section 5.9: time per block of the first and the last character of each session, per
+    condition, and the one-way ANOVA between them (the text's F = 7.16 and 1.37)."""
+    rows = characters[characters["experiment"] == experiment]
+    last = rows["character_order"].max()
+    per_block = rows.assign(value=rows["time_s"] / rows["blocks_total"])
+    out, records = [], []
+    for condition in HRC_CONDITIONS[experiment]:
+        mine = per_block[per_block["condition"] == condition]
+        first = mine[mine["character_order"] == 1]["value"].to_numpy()
+        final = mine[mine["character_order"] == last]["value"].to_numpy()
+        table = anova1({"first": first, "last": final})
+        key = f"time_per_block_{condition}"
+        records += [
+            (f"{key}/first", "mean", first.mean()),
+            (f"{key}/first", "sd", first.std(ddof=1)),
+            (f"{key}/last", "mean", final.mean()),
+            (f"{key}/last", "sd", final.std(ddof=1)),
+            (key, "F", table.f),
+            (key, "p", table.p),
+        ]
+        out.append(
+            {
+                "Condition": CONDITION_LABELS[experiment][condition],
+                "First character (s/block)": f"{first.mean():.3f} (STD={first.std(ddof=1):.3f})",
+                "Last character (s/block)": f"{final.mean():.3f} (STD={final.std(ddof=1):.3f})",
+                f"F(1, {table.df_error})": f"{table.f:.2f}",
+                "p": f"{table.p:.4g}",
+            }
+        )
+    notes = (
+        "Character time divided by its number of blocks; first and last character of each "
+        "session; one-way ANOVA of first vs last as independent groups, as the text does.",
+    )
+    return BuiltTable(pd.DataFrame(out), long_values(records), notes)
+
+
+BAYES_COLUMNS = ("model_better", "negligible", "human_better")
+OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human", "car": "Human"}
+
+
+def bayes_rope(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    *,
+    x: str,
+    normalise: str,
+    runs: int,
+    rope: Mapping[str, float],
+    lower_is_better: list[str],
+    divisor: Mapping[str, float] | None = None,
+) -> BuiltTable:
+    """Tables 5.10 / 5.11: Bayesian correlated t-test of the model against the other
+    condition with a ROPE, every convention the thesis leaves implicit set in the config."""
+    conditions = HRC_CONDITIONS[experiment]
+    model = conditions[0]  # the architecture's condition: negotiation, or model (car task)
+    if x not in (*HRC_CONDITIONS["exp2"], *conditions):
+        raise ValueError(f"bayes.x must be one of {list(conditions)}, got {x!r}")
+    # bayes.x names the model's side as "negotiation" and the human's as "wizard"
+    x = x if x in conditions else (model if x == "negotiation" else "wizard")
+    y = next(c for c in conditions if c != x)
+    rows, records = [], []
+    for measure in items:
+        wide = paired_values(measures, experiment, measure)
+        nx, ny = normalise_pair(
+            wide[x].to_numpy(), wide[y].to_numpy(), normalise, (divisor or {}).get(measure)
+        )
+        result = correlated_ttest(nx, ny, rope=rope[measure], runs=runs)
+        # P(y - x < -rope) is "y is lower"; which tail means "the model is better" depends on
+        # the measure's direction and on which condition is y
+        y_lower, y_higher = result.p_below, result.p_above
+        model_lower = y_lower if y == model else y_higher
+        model_higher = y_higher if y == model else y_lower
+        if measure in lower_is_better:
+            model_better, other_better = model_lower, model_higher
+        else:
+            model_better, other_better = model_higher, model_lower
+        values = dict(zip(BAYES_COLUMNS, (model_better, result.p_rope, other_better), strict=True))
+        records += [(measure, k, v) for k, v in values.items()] + [(measure, "rope", rope[measure])]
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Model is better": f"{model_better:.3g}",
+                "Difference is negligible": f"{result.p_rope:.10g}",
+                f"{OTHER_LABEL[experiment]} is better": f"{other_better:.3g}",
+                "ROPE": f"{rope[measure]:g}",
+            }
+        )
+    notes = (
+        f"baycomp correlated t-test of {y} minus {x} (Nadeau-Bengio correction with "
+        f"{runs} run(s)), data normalised: {normalise}. 'Model is better' reads the lower tail "
+        f"for {', '.join(lower_is_better)} (lower is better) and the upper tail otherwise.",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+
+
+def bayes_estimation(
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    *,
+    x: str,
+    normalise: str,
+    rope: Mapping[str, float],
+    lower_is_better: list[str],
+    seed: int,
+    draws: int,
+    tune: int,
+    chains: int,
+    target_accept: float,
+    hdi_prob: float,
+    normal_likelihood: list[str] = (),
+    runs: int = 1,
+    divisor: Mapping[str, float] | None = None,
+) -> BuiltTable:
+    """PyMC estimate of the model-minus-other difference per measure, on the same
+    normalised data and ROPE as the baycomp table, with a 95% HDI (beside Tables 5.10-5.11)."""
+    # imported here: PyMC takes seconds to import, and only this table needs it
+    from analysis.bayes_estimation import PairedDifferenceModel, SamplerSettings
+
+    settings = SamplerSettings(
+        draws=draws, tune=tune, chains=chains, target_accept=target_accept, hdi_prob=hdi_prob
+    )
+    conditions = HRC_CONDITIONS[experiment]
+    other = next(c for c in conditions if c != "negotiation")
+    models: dict[str, object] = {}
+    rows, records = [], []
+    for k, measure in enumerate(items):
+        wide = paired_values(measures, experiment, measure)
+        model_values, other_values = normalise_pair(
+            wide["negotiation"].to_numpy(),
+            wide[other].to_numpy(),
+            normalise,
+            (divisor or {}).get(measure),
+        )
+        d = model_values - other_values  # model minus the other condition
+        likelihood = "normal" if measure in normal_likelihood else "student_t"
+        model = models.setdefault(likelihood, PairedDifferenceModel(d.size, likelihood))
+        fit = model.fit(d, rope[measure], seed + k, settings)
+        better = fit.p_below if measure in lower_is_better else fit.p_above
+        worse = fit.p_above if measure in lower_is_better else fit.p_below
+        records += [
+            (measure, "mean", fit.mean),
+            (measure, "model_better", better),
+            (measure, "negligible", fit.p_rope),
+            (measure, "other_better", worse),
+        ]
+        rows.append(
+            {
+                "Measure": MEASURE_LABELS[measure],
+                "Model - other (posterior mean)": f"{fit.mean:.4f}",
+                f"{hdi_prob:.0%} HDI": f"[{fit.hdi_low:.4f}, {fit.hdi_high:.4f}]",
+                "Model is better": f"{better:.3g}",
+                "Inside ROPE": f"{fit.p_rope:.4g}",
+                f"{OTHER_LABEL[experiment]} is better": f"{worse:.3g}",
+                "ROPE": f"{rope[measure]:g}",
+                "R-hat": f"{fit.r_hat:.3f}",
+                "ESS": f"{fit.ess_bulk:.0f}",
+            }
+        )
+    notes = (
+        "Student-t model of the paired differences (analysis/bayes_estimation.py), on data "
+        f"normalised: {normalise}; probabilities are shares of posterior draws of the mean "
+        "difference beyond or inside the ROPE.",
+        f"Sampler: {settings.describe()}; seeds {seed} to {seed + len(items) - 1}.",
+        "Normal instead of Student-t likelihood for: "
+        + (", ".join(normal_likelihood) or "none")
+        + " (differences of counts, mostly exact ties).",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)

@@ -1,0 +1,1 @@
+"""Measures derived from validated inputs: per participant, per trial, the fitting input."""

@@ -1,0 +1,193 @@
+"""The HTML report: every table by chapter with its caption, the ledger, provenance.
+
+A self-contained page (no scripts, CSS inline) rather than Snakemake's ``--report``:
+Snakemake's report records run times and dates, so two runs would never be byte-identical,
+and a page laid out like the thesis reads better for a reviewer.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import subprocess
+from importlib import metadata, resources
+from pathlib import Path
+
+import jinja2
+import pandas as pd
+import yaml
+
+from pipeline import registry
+from pipeline.exhibits.render import caption
+from pipeline.io import sha256
+from pipeline.reproduction import ledger as ledger_module
+
+PACKAGES = (
+    "numpy",
+    "scipy",
+    "pandas",
+    "statsmodels",
+    "pandera",
+    "pyarrow",
+    "matplotlib",
+    "snakemake",
+    "pymc",
+    "arviz",
+    "baycomp",
+    "pingouin",
+    "deap",
+)
+CHAPTERS = {
+    "4": "Chapter 4: policy models",
+    "5": "Chapter 5: HRC experiments",
+    "6": "Chapter 6: car assembly",
+    "A": "Appendix A: ANOVA tables",
+}
+
+
+def _html_table(frame: pd.DataFrame, heading: str | None = None) -> str:
+    """A booktabs-looking HTML table; numbers right-aligned."""
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in frame.columns)
+    body = []
+    for row in frame.itertuples(index=False):
+        cells = []
+        for column, value in zip(frame.columns, row, strict=True):
+            text = "" if pd.isna(value) else str(value)
+            numeric = (
+                column != "table"
+                and text.replace(".", "", 1).replace("-", "", 1).replace("e", "", 1).isdigit()
+            )
+            css = ' class="num"' if numeric else ""
+            if text in ("match", "differs"):
+                css = f' class="verdict-{text}"'
+            cells.append(f"<td{css}>{html.escape(text)}</td>")
+        body.append("<tr>" + "".join(cells) + "</tr>")
+    cap = f"<caption>{heading}</caption>" if heading else ""
+    return f"<table>{cap}<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+
+
+def _image(path: Path) -> str:
+    """A PNG embedded as base64, so the page stays one self-contained file; an animation
+    is linked (relative to reports/), not embedded, to keep the page small."""
+    if path.suffix != ".png":
+        return f"{path.parent.name}/{path.name}"
+    return f"data:image/png;base64,{base64.b64encode(path.read_bytes()).decode()}"
+
+
+def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
+    """A figure with its registry caption (a figure drawn from a trial says which in the
+    caption printed under the image)."""
+    name = registry.title(entry["id"])
+    fmt = entry.get("formats", registry.FIGURE_FORMATS)[0]
+    source = None if entry.get("data") == "none" else data_label
+    text = html.escape(caption(entry["id"], source))
+    image = _image(figures_dir / f"{entry['id']}.{fmt}")
+    return {
+        "id": entry["id"],
+        "title": name,
+        "html": f'<figure><img src="{image}" '
+        f'alt="{html.escape(name)}" style="max-width:100%"><figcaption><strong>{name}:'
+        f"</strong> {text}</figcaption></figure>",
+        "notes": [],
+        "compared": None,
+        "target": f"reports/figures/{entry['id']}.{fmt}",
+    }
+
+
+def _table_item(markdown_path: Path, compared: str) -> dict:
+    """A rendered table: its CSV, the caption and notes of its Markdown (which name its data
+    source), and what the ledger found for it."""
+    frame = pd.read_csv(markdown_path.with_suffix(".csv"), dtype=str, keep_default_na=False)
+    first = markdown_path.read_text().splitlines()[0]  # "**Title:** caption"
+    label, _, text = first.removeprefix("**").partition(":** ")
+    return {
+        "id": markdown_path.stem,
+        "title": label,
+        "html": _html_table(frame, f"<strong>{html.escape(label)}:</strong> {html.escape(text)}"),
+        "notes": _notes(markdown_path),
+        "compared": compared,
+        "target": f"reports/tables/{markdown_path.stem}.md",
+    }
+
+
+def _notes(markdown_path: Path) -> list[str]:
+    return [ln[2:] for ln in markdown_path.read_text().splitlines() if ln.startswith("- ")]
+
+
+def _commit(project: Path) -> str:
+    try:
+        head = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=project, capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=project,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown (not a git checkout)"
+    return head + (" (with uncommitted changes)" if dirty.strip() else "")
+
+
+def _compared(comparisons_dir: Path, entry: dict) -> str:
+    if not registry.compared(entry):
+        return "none (nothing printed to compare)"
+    counts = pd.read_csv(comparisons_dir / f"{entry['id']}.csv")["verdict"].value_counts()
+    return ", ".join(f"{n} {v}" for v, n in counts.items()) or "none"
+
+
+def build(
+    *,
+    tables_dir: Path,
+    figures_dir: Path,
+    comparisons_dir: Path,
+    ledger_csv: Path,
+    config: dict,
+    inputs: list[Path],
+    data_label: str,
+    synthetic: bool,
+) -> str:
+    """The report page as a string: every registry exhibit by chapter (figures first), the
+    ledger's summary, provenance."""
+    ledger = pd.read_csv(ledger_csv, dtype={"table": str, "printed": str})
+    chapters = []
+    for key, name in CHAPTERS.items():
+        figures = [f for f in registry.figures().values() if f["chapter"] == key]
+        tables = [e for e in registry.tables().values() if e["chapter"] == key]
+        items = [_figure_item(e, figures_dir, data_label) for e in figures]
+        items += [
+            _table_item(tables_dir / f"{e['id']}.md", _compared(comparisons_dir, e)) for e in tables
+        ]
+        if items:
+            chapters.append({"name": name, "tables": items})
+    summary = ledger_module.summary(ledger).reset_index()
+    inconsistent = ledger_module.inconsistencies(ledger)
+    dz = ledger_module.dz_diagnostics(ledger_module.ledger_reported(ledger))
+    provenance = {
+        "commit": _commit(Path.cwd()),
+        "config": html.escape(yaml.safe_dump(config, sort_keys=False)),
+        "inputs": _html_table(
+            pd.DataFrame({"file": [str(p) for p in inputs], "sha256": [sha256(p) for p in inputs]})
+        ),
+        "packages": _html_table(
+            pd.DataFrame({"package": PACKAGES, "version": [metadata.version(p) for p in PACKAGES]})
+        ),
+    }
+    template = jinja2.Template(
+        resources.files("pipeline.report").joinpath("templates/report.html.j2").read_text(),
+        autoescape=False,
+        undefined=jinja2.StrictUndefined,
+    )
+    return template.render(
+        title="A Novel Decision-Making Architecture for Human-Robot Collaboration",
+        data_label=html.escape(data_label),
+        synthetic=synthetic,
+        chapters=chapters,
+        ledger_summary=_html_table(summary),
+        n_inconsistent=len(inconsistent),
+        inconsistencies=_html_table(inconsistent),
+        dz=_html_table(dz),
+        provenance=provenance,
+    )

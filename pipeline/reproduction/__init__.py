@@ -1,0 +1,1 @@
+"""Reproduction: printed beside recomputed numbers, derived checks, the ledger."""

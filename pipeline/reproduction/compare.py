@@ -1,0 +1,103 @@
+"""Put each number the thesis reports beside the number recomputed from the input data.
+
+Whether a number matches is `pipeline.reproduction.match`'s rule. ``kind`` says what
+an agreement is worth: ``by-construction`` when the synthetic cohort was calibrated to
+that number (no evidence), ``data`` otherwise (evidence only when the data is real).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+import numpy as np
+import pandas as pd
+
+from pipeline.reproduction.match import agrees, tolerance
+
+ALL_ROWS = "*"  # in by_construction_rows: every row of the table
+COLUMNS = [
+    "table",
+    "row",
+    "column",
+    "printed",
+    "status",
+    "reported",
+    "recomputed",
+    "difference",
+    "tolerance",
+    "verdict",
+    "kind",
+]
+
+
+def compare(
+    reported: pd.DataFrame,
+    table: str,
+    values: pd.DataFrame,
+    by_construction_rows: Iterable[str] = (),
+) -> pd.DataFrame:
+    """One row per reported cell of ``table`` the built values cover; verdict match /
+    differs / not-reported."""
+    rows = reported[reported["table"] == table]
+    merged = rows.merge(values, on=["row", "column"], how="left")
+    constructed = set(by_construction_rows)
+    out = []
+    for r in merged.itertuples(index=False):
+        readable = not pd.isna(r.value_x)
+        recomputed = float(r.value_y) if not pd.isna(r.value_y) else np.nan
+        reported_value = float(r.value_x) if readable else np.nan
+        tol = tolerance(r.printed, r.status, r.value_x, r.column) if readable else np.nan
+        difference = recomputed - reported_value
+        if not readable:
+            verdict = "not-reported"
+        elif np.isnan(recomputed):
+            verdict = "not-recomputed"
+        else:
+            bound = getattr(r, "bound", "")
+            ok = agrees(reported_value, r.printed, r.column, bound, tol, recomputed)
+            verdict = "match" if ok else "differs"
+        out.append(
+            {
+                "table": table,
+                "row": r.row,
+                "column": r.column,
+                "printed": r.printed if not pd.isna(r.printed) else "",
+                "status": r.status,
+                "reported": reported_value,
+                "recomputed": recomputed,
+                "difference": difference,
+                "tolerance": tol,
+                "verdict": verdict,
+                "kind": "by-construction"
+                if ALL_ROWS in constructed or r.row.split("/")[0] in constructed
+                else "data",
+            }
+        )
+    frame = pd.DataFrame(out, columns=COLUMNS)
+    # numbers of this table that its values do not cover (e.g. running-text F values beside
+    # interview counts) are left to the ledger, which lists them once
+    return frame[frame["verdict"] != "not-recomputed"].reset_index(drop=True)
+
+
+def calibrated_rows(targets: Mapping, table: str) -> set[str]:
+    """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
+    reproduces by construction: the keys of target entries that name that table (or list
+    it among their whole_tables). `targets` is the synthetic calibration targets file."""
+
+    def walk(node: Mapping):
+        for key, value in node.items():
+            if isinstance(value, Mapping):
+                if value.get("table") == table:
+                    yield key
+                if table in value.get("whole_tables", ()):
+                    yield ALL_ROWS
+                yield from walk(value)
+
+    return set(walk(targets))
+
+
+def read_reported(path) -> pd.DataFrame:
+    """data/reported/*.csv as strings, with value parsed where readable."""
+    frame = pd.read_csv(path, dtype=str, keep_default_na=False)
+    frame["value"] = pd.to_numeric(frame["value"].replace("", np.nan))
+    return frame

@@ -1,0 +1,324 @@
+"""The reproduction ledger: every reported number beside what recomputes it, and how.
+
+Kinds (../DESIGN.md section 7): ``derived`` from the thesis's own other numbers (each
+check evaluated over the rounding intervals of its inputs, like statcheck); ``data`` from
+the input data; ``by-construction`` where the synthetic cohort was calibrated to it. A
+derived number is internally inconsistent when no check that recomputes it agrees.
+"""
+
+from __future__ import annotations
+
+from itertools import product
+
+import numpy as np
+import pandas as pd
+
+from analysis.consistency import implied_correlation
+from pipeline.reproduction.derived import DF_ERROR, EXP1, EXP1_SUBJECTIVE_ANOVA, EXP2, Check, checks
+from pipeline.reproduction.match import agrees, tolerance
+
+DZ_SOURCES = (
+    ("5.1", "5.2", EXP1, ("robot_task_share", "completion_time", "conflicts")),
+    ("5.6", "5.7", EXP2, ("robot_task_share", "completion_time", "conflicts")),
+    ("5.8", "5.9", EXP2, tuple(EXP1_SUBJECTIVE_ANOVA)),
+)
+COLUMNS = [
+    "table",
+    "row",
+    "column",
+    "printed",
+    "status",
+    "reported",
+    "tolerance",
+    "kind",
+    "method",
+    "recomputed",
+    "low",
+    "high",
+    "difference",
+    "verdict",
+]
+
+
+def _readable(reported: pd.DataFrame) -> dict[tuple, tuple[float, float]]:
+    """(table, row, column) -> (value, half unit of printed precision) for readable cells."""
+    out = {}
+    for r in reported.itertuples(index=False):
+        if not pd.isna(r.value):
+            tol = tolerance(r.printed, r.status, r.value, r.column)
+            out[(r.table, r.row, r.column)] = (float(r.value), tol)
+    return out
+
+
+def evaluate(check: Check, known: dict) -> tuple[float, float, float] | None:
+    """Central value and the [low, high] range over the corners of the inputs' rounding
+    intervals; None when an input cannot be read."""
+    if any(k not in known for k in check.inputs):
+        return None
+    values = [known[k][0] for k in check.inputs]
+    central = float(check.func(*values))
+    corners = [
+        float(
+            check.func(
+                *(v + s * known[k][1] for v, s, k in zip(values, signs, check.inputs, strict=True))
+            )
+        )
+        for signs in product((-1, 1), repeat=len(values))
+    ]
+    return central, min(corners + [central]), max(corners + [central])
+
+
+def derived_rows(reported: pd.DataFrame) -> pd.DataFrame:
+    known = _readable(reported)
+    meta = reported.set_index(["table", "row", "column"])
+    rows = []
+    for check in checks():
+        if check.target not in known or check.target in check.inputs:
+            continue
+        result = evaluate(check, known)
+        if result is None:
+            continue
+        central, low, high = result
+        value, tol = known[check.target]
+        r = meta.loc[check.target]
+        matched = agrees(value, r.printed, check.target[2], r.bound, tol, low, high)
+        rows.append(
+            {
+                "table": check.target[0],
+                "row": check.target[1],
+                "column": check.target[2],
+                "printed": r.printed,
+                "status": r.status,
+                "reported": value,
+                "tolerance": tol,
+                "kind": "derived",
+                "method": check.method,
+                "recomputed": central,
+                "low": low,
+                "high": high,
+                "difference": central - value,
+                "verdict": "match" if matched else "differs",
+            }
+        )
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def data_rows(comparisons: pd.DataFrame) -> pd.DataFrame:
+    """The per-table comparisons with the input data, in the ledger's columns."""
+    frame = comparisons.assign(method="recomputed from the input data", low=np.nan, high=np.nan)
+    return frame.reindex(columns=COLUMNS)
+
+
+def build(reported: pd.DataFrame, comparisons: pd.DataFrame) -> pd.DataFrame:
+    """Ledger rows for every reported number: derived checks, then data comparisons;
+    numbers nothing recomputes appear once with verdict not-recomputed or not-reported."""
+    frames = [derived_rows(reported), data_rows(comparisons)]
+    ledger = pd.concat([f for f in frames if not f.empty], ignore_index=True)
+    covered = set(zip(ledger.table, ledger.row, ledger.column, strict=True))
+    rest = []
+    for r in reported.itertuples(index=False):
+        if (r.table, r.row, r.column) not in covered:
+            rest.append(
+                {
+                    "table": r.table,
+                    "row": r.row,
+                    "column": r.column,
+                    "printed": r.printed,
+                    "status": r.status,
+                    "reported": r.value,
+                    "kind": "none",
+                    "verdict": "not-reported" if pd.isna(r.value) else "not-recomputed",
+                }
+            )
+    if rest:
+        ledger = pd.concat([ledger, pd.DataFrame(rest, columns=COLUMNS)], ignore_index=True)
+    order = {t: i for i, t in enumerate(dict.fromkeys(reported.table))}
+    ledger["_order"] = ledger.table.map(order)
+    return (
+        ledger.sort_values(["_order", "row", "column", "kind", "method"], kind="stable")
+        .drop(columns="_order")
+        .reset_index(drop=True)
+    )
+
+
+def inconsistencies(ledger: pd.DataFrame) -> pd.DataFrame:
+    """Numbers no derived check reproduces, with the closest check as the reason."""
+    derived = ledger[ledger.kind == "derived"]
+    keys = ["table", "row", "column"]
+    ok = derived[derived.verdict == "match"][keys].drop_duplicates()
+    bad = derived.merge(ok, on=keys, how="left", indicator=True)
+    bad = bad[bad["_merge"] == "left_only"].drop(columns="_merge")
+    if bad.empty:
+        return bad
+    bad = bad.assign(gap=(bad.recomputed - bad.reported).abs())
+    closest = bad.sort_values("gap", kind="stable").groupby(keys, sort=False).head(1)
+    order = {k: i for i, k in enumerate(zip(ledger.table, ledger.row, ledger.column, strict=True))}
+    closest = closest.assign(
+        _order=[order[k] for k in zip(closest.table, closest.row, closest.column, strict=True)]
+    ).sort_values("_order")
+    reason = closest.apply(
+        lambda r: (
+            f"{r.method} gives {r.recomputed:.6g} (range {r.low:.6g} to {r.high:.6g}); "
+            f"printed {r.printed}"
+        ),
+        axis=1,
+    )
+    return closest.assign(reason=reason)[[*keys, "printed", "reason"]].reset_index(drop=True)
+
+
+def summary(ledger: pd.DataFrame) -> pd.DataFrame:
+    """Numbers per kind and verdict; a number counts once per kind (match if any method of
+    that kind matches)."""
+    keys = ["table", "row", "column", "kind"]
+    best = (
+        ledger.assign(ok=ledger.verdict == "match")
+        .groupby(keys, sort=False)
+        .agg(ok=("ok", "any"), verdict=("verdict", "first"))
+    )
+    best["verdict"] = np.where(best.ok, "match", best.verdict)
+    return best.reset_index().groupby(["kind", "verdict"]).size().unstack(fill_value=0)
+
+
+def contradicted(ledger: pd.DataFrame) -> pd.DataFrame:
+    """Numbers some derived check reproduces while another contradicts (e.g. an F that is
+    its own table's MS ratio but not what Table 5.2's SDs give)."""
+    derived = ledger[ledger.kind == "derived"]
+    keys = ["table", "row", "column"]
+    ok = derived[derived.verdict == "match"][keys].drop_duplicates()
+    failing = derived[derived.verdict == "differs"].merge(ok, on=keys)
+    grouped = failing.groupby([*keys, "printed"], sort=False)
+    return (
+        grouped.apply(
+            lambda g: "; ".join(
+                f"{m} gives {v:.6g}" for m, v in zip(g.method, g.recomputed, strict=True)
+            ),
+            include_groups=False,
+        )
+        .rename("contradicting checks")
+        .reset_index()
+    )
+
+
+def markdown(ledger: pd.DataFrame, data_label: str) -> str:
+    """ledger.md: summary, the inconsistencies with reasons, then every row."""
+    counts = summary(ledger).reset_index()
+    inconsistent = inconsistencies(ledger)
+    partly = contradicted(ledger)
+    shown = ledger.assign(
+        recomputed=ledger.recomputed.map(lambda v: "" if pd.isna(v) else f"{v:.6g}"),
+        interval=[
+            "" if pd.isna(lo) else f"{lo:.6g} to {hi:.6g}"
+            for lo, hi in zip(ledger.low, ledger.high, strict=True)
+        ],
+    )
+    lines = [
+        "# Reproduction ledger: Chapters 5-6 and Appendix A",
+        "",
+        f"Data: {data_label}. Every number the thesis prints "
+        "(data/reported/thesis_numbers.csv) beside what recomputes it. Kinds: `derived` = "
+        "from the thesis's own other numbers, over the rounding intervals of the inputs "
+        "(evidence about the thesis itself); `data` = from the input data "
+        "(evidence only when the data is real); `by-construction` = the synthetic "
+        "cohort was calibrated to it (no evidence); `none` = nothing recomputes it yet. A number "
+        "counts once per kind, as a match if any method of that kind matches.",
+        "",
+        "## Summary",
+        "",
+        counts.to_markdown(index=False),
+        "",
+        "## If the printed Cohen's d were the paired d_z",
+        "",
+        "The within-subject correlation r each printed d would need as d_z = mean difference / "
+        "SD of differences (SD(diff)^2 = s1^2 + s2^2 - 2 r s1 s2); |r| > 1 is impossible.",
+        "",
+        _table(dz_diagnostics(ledger_reported(ledger))),
+        "",
+        f"## Internally inconsistent numbers ({len(inconsistent)})",
+        "",
+        "No derived check reproduces these; the reason shows the closest check.",
+        "",
+        _table(inconsistent),
+        "",
+        f"## Reproduced by one check, contradicted by another ({len(partly)})",
+        "",
+        _table(partly),
+        "",
+        "## All rows",
+        "",
+        _table(
+            shown[
+                [
+                    "table",
+                    "row",
+                    "column",
+                    "printed",
+                    "kind",
+                    "method",
+                    "recomputed",
+                    "interval",
+                    "verdict",
+                ]
+            ]
+        ),
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _table(frame: pd.DataFrame) -> str:
+    """Markdown as printed (no re-parsing of '1.0000e-03' into 0.001)."""
+    if frame.empty:
+        return "None."
+    return frame.astype(str).replace({"nan": ""}).to_markdown(index=False, disable_numparse=True)
+
+
+def ledger_reported(ledger: pd.DataFrame) -> dict[tuple, tuple[float, float]]:
+    """The readable reported numbers of a ledger, keyed like data/reported."""
+    rows = ledger.drop_duplicates(["table", "row", "column"])
+    return {
+        (r.table, r.row, r.column): (float(r.reported), float(r.tolerance))
+        for r in rows.itertuples(index=False)
+        if not pd.isna(r.reported) and not pd.isna(r.tolerance)
+    }
+
+
+def dz_diagnostics(known: dict) -> pd.DataFrame:
+    """Implied within-subject r of each printed d read as d_z (see analysis.consistency)."""
+    rows = []
+    for d_table, source, conditions, measures in DZ_SOURCES:
+        for measure in measures:
+            d = known.get((d_table, measure, "cohen_d"))
+            stats_ = [
+                known.get((source, measure, f"{c}/{s}")) for c in conditions for s in ("mean", "sd")
+            ]
+            if d is None or any(v is None for v in stats_):
+                continue
+            (m1, _), (s1, _), (m2, _), (s2, _) = stats_
+            r = implied_correlation(d[0], m1 - m2, s1, s2)
+            rows.append(
+                {
+                    "table": d_table,
+                    "measure": measure,
+                    "printed d": f"{d[0]:g}",
+                    "implied r": f"{r:.3f}",
+                    "possible": "yes" if -1 <= r <= 1 else "no",
+                }
+            )
+    for measure, anova in EXP1_SUBJECTIVE_ANOVA.items():
+        d = known.get(("5.3", measure, "cohen_d"))
+        total, error = known.get((anova, "Total", "SS")), known.get((anova, "Error", "SS"))
+        if d is None or total is None or error is None:
+            continue
+        diff = np.sqrt((total[0] - error[0]) / 20)  # SS_Columns = 20 diff^2 for 40 + 40
+        sd = np.sqrt(error[0] / DF_ERROR)
+        r = implied_correlation(d[0], diff, sd, sd)
+        rows.append(
+            {
+                "table": "5.3",
+                "measure": measure,
+                "printed d": f"{d[0]:g}",
+                "implied r": f"{r:.3f}",
+                "possible": "yes" if -1 <= r <= 1 else "no",
+            }
+        )
+    return pd.DataFrame(rows)

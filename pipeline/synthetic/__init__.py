@@ -1,0 +1,1 @@
+"""Seeded simulators of the experiments: the embedded default input (DESIGN section 6)."""

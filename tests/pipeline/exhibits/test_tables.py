@@ -1,0 +1,232 @@
+"""Table builders agree with the analysis functions; comparison verdicts follow the rules."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from scipy import stats
+
+from pipeline import registry
+from pipeline.exhibits.build import build
+from pipeline.exhibits.render import latex, markdown
+from pipeline.exhibits.table import format_fixed, format_p
+from pipeline.measures.hrc import car_trials, paired_values, participant_measures
+from pipeline.reproduction.compare import compare
+from pipeline.synthetic.car import simulate_car
+from pipeline.synthetic.interviews import simulate_interviews
+
+
+@pytest.fixture(scope="module")
+def with_car(cohort, targets, root):
+    orders = pd.read_csv(root / targets["car"]["orders"])
+    car = simulate_car(targets["car"], orders, 0.5, seed=4)
+    return tuple(pd.concat([a, b], ignore_index=True) for a, b in zip(cohort, car, strict=True))
+
+
+@pytest.fixture(scope="module")
+def measures(with_car):
+    return participant_measures(*with_car)
+
+
+@pytest.fixture(scope="module")
+def data(measures, targets, with_car):
+    interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=3)
+    return {
+        "measures": measures,
+        "interviews": interviews,
+        "characters": with_car[0],
+        "car": car_trials(*with_car),
+    }
+
+
+def test_format_fixed_rounds_half_up_from_shortest_repr():
+    assert format_fixed(29 / 40, 2) == "0.73"
+    assert format_fixed(2.675, 2) == "2.68"
+    assert format_fixed(0.03, 3) == "0.030"
+
+
+def test_format_p_prints_matlab_clamps():
+    assert format_p(0.5, "upper") == "0.5"
+    assert format_p(0.001, "lower") == "1.0000e-03"
+    assert format_p(0.02678) == "0.0268"
+
+
+def test_every_registry_entry_builds_and_renders(data, root):
+    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    for table_id, entry in registry.generic_tables().items():
+        built = build(entry, data, 0.05, registry.run_options(entry, settings))
+        assert not built.display.empty and not built.values.empty
+        assert built.values["value"].notna().all()
+        assert markdown(registry.title(table_id), "caption", built).startswith("**")
+        assert "\\bottomrule" in latex(table_id, "caption", built)
+
+
+def test_anova_builder_equals_scipy(measures, data):
+    built = build(registry.entry("table_A_9"), data, alpha=0.05)
+    wide = paired_values(measures, "exp2", "completion_time")
+    ref = stats.f_oneway(wide["negotiation"], wide["wizard"])
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("Columns", "F")] == pytest.approx(ref.statistic, rel=1e-10)
+    assert values[("Columns", "p")] == pytest.approx(ref.pvalue, rel=1e-8)
+
+
+def test_descriptives_are_sample_mean_and_sd(measures, data):
+    built = build(registry.entry("table_5_9"), data, alpha=0.05)
+    wide = paired_values(measures, "exp2", "likeability")
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("likeability", "wizard/mean")] == pytest.approx(wide["wizard"].mean())
+    assert values[("likeability", "wizard/sd")] == pytest.approx(np.std(wide["wizard"], ddof=1))
+
+
+def _reported(rows):
+    frame = pd.DataFrame(rows, columns=["table", "row", "column", "printed", "value", "status"])
+    frame["value"] = pd.to_numeric(frame["value"])
+    return frame
+
+
+def test_verdicts():
+    reported = _reported(
+        [
+            ("T", "m", "mean", "0.73", 0.73, "ok"),
+            ("T", "m", "sd", "0.78", 0.78, "ok"),
+            ("T", "m/a", "jb_p", "0.5", 0.5, "ok"),
+            ("T", "m/b", "jb_p", "0.5", 0.5, "ok"),
+            ("T", "m/a", "jb_h", "", np.nan, "empty"),
+            ("T", "x", "F", "84", 8.4, "garbled"),
+        ]
+    )
+    values = pd.DataFrame(
+        [
+            ("m", "mean", 0.725),
+            ("m", "sd", 0.7851),
+            ("m/a", "jb_p", 0.5),
+            ("m/b", "jb_p", 0.47),
+            ("m/a", "jb_h", 0),
+            ("x", "F", 8.43),
+        ],
+        columns=["row", "column", "value"],
+    )
+    reported["bound"] = ""
+    out = compare(reported, "T", values, by_construction_rows={"m"}).set_index(["row", "column"])
+    assert out.loc[("m", "mean"), "verdict"] == "match"  # on the rounding boundary
+    assert out.loc[("m", "sd"), "verdict"] == "differs"
+    assert out.loc[("m/a", "jb_p"), "verdict"] == "match"  # both clamped
+    assert out.loc[("m/b", "jb_p"), "verdict"] == "differs"  # 0.47 is not the 0.5 clamp
+    assert out.loc[("m/a", "jb_h"), "verdict"] == "not-reported"
+    assert out.loc[("x", "F"), "verdict"] == "match"  # garbled "84" read as 8.4, tol 0.05
+    assert out.loc[("m", "mean"), "kind"] == "by-construction"
+    assert out.loc[("x", "F"), "kind"] == "data"
+
+
+def test_interview_tables_count_the_codes(data):
+    crosstab = build(registry.entry("table_interviews_exp2"), data, alpha=0.05)
+    values = crosstab.values.set_index(["row", "column"])["value"]
+    assert values[("Q2", "wizard/count")] == 20 and values[("Q3", "no_difference/count")] == 6
+    assert crosstab.display.iloc[-1, -1] == "40"  # grand total
+    attitudes = build(registry.entry("table_5_5"), data, alpha=0.05)
+    assert attitudes.values["value"].sum() == 80  # 40 participants x 2 conditions
+
+
+def test_conflict_tables_follow_the_counts(data, measures):
+    counts = build(registry.entry("table_5_12"), data, alpha=0.05).values
+    wide = paired_values(measures, "exp2", "conflicts")
+    got = counts.set_index(["row", "column"])["value"]
+    assert got[("no_conflicts", "wizard/count")] == (wide["wizard"] == 0).sum()
+    assert got[("two_conflicts", "negotiation/count")] == (wide["negotiation"] == 2).sum()
+    built = build(registry.entry("table_5_13"), data, alpha=0.05)
+    tests = built.values.set_index(["row", "column"])
+    n0, n1 = (wide["negotiation"] == 0).sum(), (wide["wizard"] == 0).sum()
+    pooled = (n0 + n1) / 80
+    z = (n0 / 40 - n1 / 40) / np.sqrt(pooled * (1 - pooled) * (2 / 40))  # Eq 5.1-5.2 by hand
+    assert tests.loc[("no_conflicts", "z"), "value"] == pytest.approx(z)
+    assert tests.loc[("no_conflicts", "p"), "value"] == pytest.approx(stats.norm.sf(z))
+
+
+def test_within_subject_table_matches_the_analysis(data, measures):
+    from analysis.within_subject import paired_comparison
+
+    built = build(registry.entry("table_within_exp1"), data, alpha=0.05)
+    values = built.values.set_index(["row", "column"])["value"]
+    wide = paired_values(measures, "exp1", "animacy")
+    ref = paired_comparison(wide["negotiation"].to_numpy(), wide["no_negotiation"].to_numpy(), 0.5)
+    assert values[("animacy", "t")] == pytest.approx(ref.t)
+    assert values[("animacy", "t_p_holm")] >= values[("animacy", "t_p")]
+    assert len(built.display) == 8
+
+
+BAYES = {
+    "normalise": "max",
+    "runs": 1,
+    "lower_is_better": ["completion_time", "conflicts"],
+    "rope": {"robot_task_share": 0.1, "completion_time": 0.1, "conflicts": 0.5},
+}
+
+
+def test_bayes_table_labels_tails_by_direction_not_by_argument_order(data):
+    entry = registry.entry("table_5_10")
+    as_x = build(entry, data, 0.05, {**BAYES, "x": "negotiation"}).values
+    as_y = build(entry, data, 0.05, {**BAYES, "x": "wizard"}).values
+    pd.testing.assert_frame_equal(as_x, as_y)
+    values = as_x.set_index(["row", "column"])["value"]
+    parts = [values[("conflicts", c)] for c in ("model_better", "negligible", "human_better")]
+    assert sum(parts) == pytest.approx(1.0)
+
+
+def test_bayes_model_better_is_the_lower_tail_for_times(data, measures):
+    from analysis.bayesian import correlated_ttest, normalise
+
+    entry = registry.entry("table_5_10")
+    values = build(entry, data, 0.05, {**BAYES, "x": "negotiation"}).values
+    wide = paired_values(measures, "exp2", "completion_time")
+    x, y = normalise(wide["negotiation"].to_numpy(), wide["wizard"].to_numpy(), "max")
+    ref = correlated_ttest(x, y, rope=0.1)  # y - x = wizard - model
+    got = values.set_index(["row", "column"])["value"]
+    assert got[("completion_time", "model_better")] == pytest.approx(ref.p_above)  # model faster
+
+
+def test_figures_render_the_same_bytes_twice(measures, tmp_path):
+    from pipeline.exhibits.figure_files import save
+    from pipeline.exhibits.figures import draw
+
+    entry = registry.entry("fig_5_5")
+    outputs = []
+    for name in ("a", "b"):
+        save(draw(entry, measures), "Figure 5.5: caption. Data: test.", tmp_path / name)
+        outputs.append(
+            ((tmp_path / f"{name}.png").read_bytes(), (tmp_path / f"{name}.pdf").read_bytes())
+        )
+    assert outputs[0] == outputs[1]
+    assert outputs[0][0][:8] == b"\x89PNG\r\n\x1a\n" and outputs[0][1][:5] == b"%PDF-"
+
+
+def test_time_per_block_reads_first_and_last_characters(cohort):
+    characters, _ = cohort
+    built = build(registry.entry("table_time_per_block_exp1"), {"characters": characters}, 0.05)
+    values = built.values.set_index(["row", "column"])["value"]
+    rows = characters[(characters.experiment == "exp1") & (characters.condition == "negotiation")]
+    first = rows[rows.character_order == 1]
+    expected = (first.time_s / first.blocks_total).mean()
+    assert values[("time_per_block_negotiation/first", "mean")] == pytest.approx(expected)
+
+
+def test_car_order_anova_equals_scipy(data):
+    built = build(registry.entry("table_6_6"), data, alpha=0.05)
+    trials = data["car"][data["car"]["condition"] == "wizard"].copy()
+    trials["rank"] = trials.groupby("participant")["trial"].rank()
+    ref = stats.f_oneway(*[g["completion_time"] for _, g in trials.groupby("rank")])
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("Columns", "F")] == pytest.approx(ref.statistic, rel=1e-10)
+    assert values[("order_wizard", "p")] == pytest.approx(ref.pvalue, rel=1e-8)
+
+
+def test_car_mixed_model_equals_statsmodels(data):
+    import statsmodels.formula.api as smf
+
+    built = build(registry.entry("table_mixed_car"), data, alpha=0.05)
+    trials = data["car"].assign(wizard=(data["car"]["condition"] == "wizard").astype(float))
+    ref = smf.mixedlm(
+        "completion_time ~ wizard + trial", trials, groups=trials["participant"]
+    ).fit()
+    values = built.values.set_index(["row", "column"])["value"]
+    assert values[("completion_time", "wizard_effect")] == pytest.approx(ref.params["wizard"])
+    assert values[("completion_time", "position_slope")] == pytest.approx(ref.params["trial"])

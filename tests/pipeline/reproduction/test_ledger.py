@@ -1,0 +1,142 @@
+"""The ledger's derived checks on cases whose answers are known."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from analysis import anova1
+from pipeline.reproduction import ledger
+from pipeline.reproduction.compare import read_reported
+from tests.conftest import ROOT
+
+
+def reported_frame(rows):
+    frame = pd.DataFrame(rows, columns=["table", "row", "column", "printed"])
+    frame["value"] = frame["printed"].str.replace("p<", "").astype(float)
+    frame["status"] = "ok"
+    frame["bound"] = np.where(frame["printed"].str.startswith("p<"), "<", "")
+    return frame
+
+
+def anova_rows(table, a, b, f_override=None):
+    t = anova1([a, b])
+    g = lambda v: f"{v:.6g}"  # noqa: E731 - MATLAB-like printing
+    f = f_override if f_override is not None else g(t.f)
+    return [
+        (table, "Columns", "SS", g(t.ss_columns)),
+        (table, "Columns", "df", "1"),
+        (table, "Columns", "MS", g(t.ms_columns)),
+        (table, "Columns", "F", f),
+        (table, "Columns", "p", g(t.p)),
+        (table, "Error", "SS", g(t.ss_error)),
+        (table, "Error", "df", "78"),
+        (table, "Error", "MS", g(t.ms_error)),
+        (table, "Total", "SS", g(t.ss_total)),
+        (table, "Total", "df", "79"),
+    ]
+
+
+@pytest.fixture
+def groups():
+    rng = np.random.default_rng(2)
+    return rng.normal(440, 64, 40), rng.normal(495, 58, 40)
+
+
+def test_a_table_printed_from_real_data_is_consistent(groups):
+    rows = ledger.derived_rows(reported_frame(anova_rows("A.1", *groups)))
+    assert len(rows) >= 9 and (rows.verdict == "match").all()
+
+
+def test_a_wrong_f_is_flagged_with_a_reason(groups):
+    table = ledger.derived_rows(reported_frame(anova_rows("A.1", *groups, f_override="99.5")))
+    bad = ledger.inconsistencies(table)
+    # the F is not its MS ratio, and the (correct) p is not the p of that F
+    assert list(zip(bad.table, bad.row, bad.column, strict=True)) == [
+        ("A.1", "Columns", "F"),
+        ("A.1", "Columns", "p"),
+    ]
+    assert "Columns MS / Error MS" in bad.reason.iloc[0]
+    assert "p from F" in bad.reason.iloc[1]
+
+
+def test_printed_bound_is_an_inequality():
+    rows = [
+        ("text_5.9", "time_per_block_negotiation", "F", "1.37"),
+        ("text_5.9", "time_per_block_negotiation", "p", "p<0.9"),  # true bound
+        ("text_5.9", "time_per_block_no_negotiation", "F", "7.16"),
+        ("text_5.9", "time_per_block_no_negotiation", "p", "p<0.001"),  # false: p(7.16) = 0.009
+    ]
+    table = ledger.derived_rows(reported_frame(rows)).set_index("row")
+    assert table.loc["time_per_block_negotiation", "verdict"] == "match"
+    assert table.loc["time_per_block_no_negotiation", "verdict"] == "differs"
+
+
+def test_impossible_implied_correlation():
+    known = {
+        ("5.1", "completion_time", "cohen_d"): (0.4234, 5e-5),
+        ("5.2", "completion_time", "negotiation/mean"): (440.2, 0.05),
+        ("5.2", "completion_time", "negotiation/sd"): (64.18, 0.005),
+        ("5.2", "completion_time", "no_negotiation/mean"): (495.8, 0.05),
+        ("5.2", "completion_time", "no_negotiation/sd"): (57.78, 0.005),
+    }
+    table = ledger.dz_diagnostics(known)
+    row = table.iloc[0]
+    # SD(diff) = 55.6 / 0.4234 = 131.3 > 64.18 + 57.78 = 121.96: no correlation allows it
+    assert row["possible"] == "no" and float(row["implied r"]) < -1
+
+
+def test_thesis_ledger_finds_the_known_inconsistencies():
+    reported = read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
+    rows = ledger.derived_rows(reported)
+    bad = ledger.inconsistencies(rows)
+    keys = set(zip(bad.table, bad.row, bad.column, strict=True))
+    assert ("5.1", "completion_time", "cohen_d") in keys  # 0.4234 vs pooled d 0.91
+    assert ("A.1", "Error", "SS") in keys  # 283250.8 vs 290846 from Table 5.2's SDs
+    assert ("5.6", "conflicts/negotiation", "jb_p") in keys  # counts pinned by Table 5.13
+    fine = rows[(rows.table == "A.1") & (rows.row == "Columns") & (rows.column == "F")]
+    assert "match" in set(fine.verdict)  # F = its own MS ratio
+    z = rows[(rows.table == "5.13") & (rows.column == "p")]
+    assert (z.verdict == "match").all()  # one-sided upper-tail p of the printed z
+
+
+def car_anova_rows(groups, f_override=None):
+    """A Table 6.6 printed from three groups of 16 (the Wizard's trial positions)."""
+    t = anova1(groups)
+    g = lambda v: f"{v:.6g}"  # noqa: E731
+    return [
+        ("6.6", "Columns", "SS", g(t.ss_columns)),
+        ("6.6", "Columns", "df", "2"),
+        ("6.6", "Columns", "MS", g(t.ms_columns)),
+        ("6.6", "Columns", "F", f_override or g(t.f)),
+        ("6.6", "Columns", "p", g(t.p)),
+        ("6.6", "Error", "SS", g(t.ss_error)),
+        ("6.6", "Error", "df", "45"),
+        ("6.6", "Error", "MS", g(t.ms_error)),
+        ("6.6", "Total", "SS", g(t.ss_total)),
+        ("6.6", "Total", "df", "47"),
+    ]
+
+
+def test_chapter_6_anova_checks_use_its_own_design():
+    rng = np.random.default_rng(5)
+    groups = [rng.normal(m, 7, 16) for m in (57, 53, 51)]
+    table = ledger.derived_rows(reported_frame(car_anova_rows(groups))).set_index(["row", "column"])
+    assert (table["verdict"] == "match").all()
+    assert table.loc[("Columns", "p"), "method"] == "p from F(2, 45)"
+    bad = ledger.derived_rows(reported_frame(car_anova_rows(groups, f_override="9.5")))
+    assert set(
+        bad.loc[bad["verdict"] == "differs", "row"]
+        + "/"
+        + bad.loc[bad["verdict"] == "differs", "column"]
+    ) == {"Columns/F", "Columns/p"}
+
+
+def test_thesis_chapter_6_numbers():
+    """On the transcribed thesis: Table 6.6 and the text's order F values hold; Table 6.8's
+    completion-time shares add up to 1.000014, not 1."""
+    rows = ledger.derived_rows(read_reported(ROOT / "data/reported/thesis_numbers.csv"))
+    six = rows[rows["table"].isin(["6.6", "text_6.6", "6.8"])].set_index(["table", "row", "column"])
+    assert (six.loc["6.6", "verdict"] == "match").all()
+    assert six.loc[("text_6.6", "order_all", "p"), "recomputed"] == pytest.approx(0.0320, abs=5e-4)
+    assert six.loc[("6.8", "completion_time", "negligible"), "verdict"] == "differs"
+    assert six.loc[("6.8", "robot_task_share", "negligible"), "verdict"] == "match"

@@ -1,0 +1,133 @@
+"""The synthetic HRC cohort meets its calibration targets and the task's constraints."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.constants import GODSPEED_ITEMS, HRC_CHARACTERS, blocks_of
+from pipeline.measures.hrc import paired_values, participant_measures
+from pipeline.precision import half_unit
+from pipeline.synthetic.hrc import balanced_shares, robot_blocks_for_share, simulate_hrc
+from pipeline.synthetic.interviews import simulate_interviews
+
+
+@pytest.fixture(scope="module")
+def measures(cohort):
+    return participant_measures(*cohort)
+
+
+def test_summaries_round_to_every_target(measures, targets):
+    for experiment, spec in targets.items():
+        if experiment in ("interviews", "car"):  # the car cohort: test_synthetic_car.py
+            continue
+        for measure, by_condition in spec.items():
+            wide = paired_values(measures, experiment, measure)
+            for condition in wide.columns:
+                target = by_condition[condition]
+                values = wide[condition]
+                if isinstance(target, dict):  # pinned histogram
+                    counts = values.value_counts().to_dict()
+                    assert counts == {float(k): v for k, v in target.items()}
+                    continue
+                mean, sd = target
+                assert abs(values.mean() - float(mean)) <= half_unit(mean) * (1 + 1e-9)
+                assert abs(values.std(ddof=1) - float(sd)) <= half_unit(sd) * (1 + 1e-9)
+
+
+def test_task_constraints(cohort):
+    characters, questionnaire = cohort
+    share = characters.blocks_robot / characters.blocks_total
+    session_share = share.groupby([characters.participant, characters.condition]).transform("mean")
+    assert (abs(share - session_share) <= 0.3 + 1e-12).all()
+    assert (characters["blocks_total"] == characters["character"].map(blocks_of)).all()
+    assert characters["blocks_robot"].between(0, characters["blocks_total"]).all()
+    assert (characters["conflicts"] >= 0).all() and (characters["time_s"] > 0).all()
+    per_session = characters.groupby(["participant", "condition"])
+    assert (per_session["character"].nunique() == len(HRC_CHARACTERS)).all()
+    assert per_session["character_order"].apply(lambda s: sorted(s) == list(range(1, 9))).all()
+    assert questionnaire["score"].between(1, 5).all()
+    items = questionnaire.groupby(["participant", "condition", "dimension"]).size()
+    assert (items == items.index.get_level_values("dimension").map(GODSPEED_ITEMS)).all()
+
+
+def test_condition_order_is_counterbalanced(cohort):
+    characters, _ = cohort
+    first = characters[characters["session_order"] == 1].groupby("experiment")["condition"]
+    for _, conditions in first:
+        counts = conditions.groupby(conditions).size() / len(HRC_CHARACTERS)
+        assert counts.nunique() == 1  # 20 / 20
+
+
+def test_within_subject_correlation_follows_config(targets):
+    def corr(rho):
+        m = participant_measures(*simulate_hrc(targets, 40, rho, seed=5))
+        wide = paired_values(m, "exp2", "completion_time")
+        return np.corrcoef(wide.to_numpy().T)[0, 1]
+
+    assert corr(0.9) > 0.7 and abs(corr(0.0)) < 0.4
+
+
+def test_same_seed_same_bytes_other_seed_other_bytes(targets, cohort):
+    again = simulate_hrc(targets, 40, 0.5, seed=123)
+    other = simulate_hrc(targets, 40, 0.5, seed=124)
+    assert cohort[0].to_csv(index=False) == again[0].to_csv(index=False)
+    assert cohort[1].to_csv(index=False) == again[1].to_csv(index=False)
+    assert cohort[0].to_csv(index=False) != other[0].to_csv(index=False)
+
+
+def test_robot_blocks_realise_each_allowed_share_exactly():
+    rng = np.random.default_rng(1)
+    sizes = np.array([blocks_of(c) for c in HRC_CHARACTERS])
+    shares = balanced_shares()
+    for share in rng.choice(shares[(shares > 0.3) & (shares < 0.6)], 25):
+        blocks = robot_blocks_for_share(share, rng)
+        assert np.mean(blocks / sizes) == pytest.approx(share, abs=1e-12)
+        assert np.all(np.abs(blocks / sizes - share) <= 0.3)  # no all-or-nothing character
+
+
+def test_measures_reject_incomplete_design(cohort):
+    characters, questionnaire = cohort
+    dropped = characters.drop(index=characters.index[:1])
+    with pytest.raises(ValueError, match="do not have all 8 characters"):
+        participant_measures(dropped, questionnaire)
+    short = questionnaire.drop(index=questionnaire.index[:1])
+    with pytest.raises(ValueError, match="Godspeed answers incomplete"):
+        participant_measures(characters, short)
+
+
+def test_measures_definition(cohort):
+    characters, questionnaire = cohort
+    one = characters[
+        (characters.participant == "exp1_p01") & (characters.condition == "negotiation")
+    ]
+    measures = participant_measures(characters, questionnaire).set_index(
+        ["participant", "condition", "measure"]
+    )["value"]
+    key = ("exp1_p01", "negotiation")
+    assert measures[(*key, "completion_time")] == pytest.approx(one.time_s.sum())
+    assert measures[(*key, "robot_task_share")] == pytest.approx(
+        (one.blocks_robot / one.blocks_total).mean()
+    )
+    assert measures[(*key, "conflicts")] == one.conflicts.sum()
+    items = questionnaire[
+        (questionnaire.participant == "exp1_p01")
+        & (questionnaire.condition == "negotiation")
+        & (questionnaire.dimension == "animacy")
+    ]
+    assert measures[(*key, "animacy")] == pytest.approx(items.score.mean())
+    assert isinstance(measures, pd.Series)
+
+
+def test_interview_codes_take_the_reported_counts(targets):
+    interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=8)
+    q3 = interviews[(interviews.experiment == "exp1") & (interviews.question == "Q3")]
+    assert q3.code.value_counts().to_dict() == {
+        "negotiation": 33,
+        "no_negotiation": 5,
+        "no_difference": 1,
+        "unreported": 1,
+    }
+    q2 = interviews[(interviews.experiment == "exp2") & (interviews.question == "Q2")]
+    assert q2.code.value_counts().to_dict() == {"wizard": 20, "negotiation": 13, "no_preference": 7}
+    q1 = interviews[interviews.question == "Q1"]
+    assert len(q1) == 2 * 2 * 40 and set(q1.code) <= {"Positive", "Mixed", "Neutral", "Negative"}
