@@ -21,6 +21,7 @@ from tqdm import tqdm
 
 from dnf_core.genetic import GASettings, GAState, stall_count
 from dnf_core.policies import PARAMETERS, Scenes, replay
+from pipeline import progress
 from pipeline.chapter4.fit import (
     FitSettings,
     accuracy_summary,
@@ -86,24 +87,28 @@ def prepare(
     return FitJob(settings, scenes, index, split, fit)
 
 
-def _checkpoint_writer(path: Path, key: dict, bar: tqdm, settings: GASettings):
-    """Checkpoint each generation and advance the bar. The bar's total is the earliest
-    generation the stall rule can stop at, so its ETA is a lower bound that moves out
-    whenever the best error improves; `stall` counts generations without improvement."""
+def _checkpoint_writer(path: Path, key: dict, console: tqdm, settings: GASettings):
+    """Checkpoint each generation, advance the console's bar and log a line. The bar's
+    total is the earliest generation the stall rule can stop at, so its ETA is a lower
+    bound that moves out whenever the best error improves; `stall` counts generations
+    without improvement."""
 
     def on_generation(state: GAState) -> None:
         with atomic_path(path) as tmp:
             tmp.write_bytes(pickle.dumps({"key": key, "state": state}))
         stall = stall_count(state.best_history, settings)
         earliest = state.generation + settings.stall_generations - stall
-        bar.total = min(settings.max_generations, earliest)
-        bar.n = state.generation
-        bar.set_postfix(
-            best=f"{state.best_score:.4f}",
-            mean=f"{np.mean(state.scores):.4f}",
-            stall=f"{stall}/{settings.stall_generations}",
-        )
-        bar.refresh()
+        status = {
+            "best": f"{state.best_score:.4f}",
+            "mean": f"{np.mean(state.scores):.4f}",
+            "stall": f"{stall}/{settings.stall_generations}",
+        }
+        console.total = min(settings.max_generations, earliest)
+        console.n = state.generation
+        console.set_postfix(status)
+        console.refresh()
+        fields = " ".join(f"{k} {v}" for k, v in status.items())
+        print(f"generation {state.generation}: {fields}", file=sys.stderr, flush=True)
 
     return on_generation
 
@@ -132,13 +137,14 @@ def run_ga(
     resume = _resume(checkpoint, key)
     start = time.perf_counter()
     ga = job.fit.ga
-    with tqdm(
+    with progress.bar(
         total=min(ga.max_generations, ga.stall_generations),
         desc=f"GA {name}",
         unit="gen",
         initial=resume.generation if resume else 0,
-    ) as bar:
-        writer = _checkpoint_writer(checkpoint, key, bar, ga)
+        leave=False,
+    ) as console:
+        writer = _checkpoint_writer(checkpoint, key, console, ga)
         state = fit_policy(job.scenes.subset(train), job.fit, resume, writer)
     print(
         f"{name}: {state.generation} generations in {time.perf_counter() - start:.1f} s",

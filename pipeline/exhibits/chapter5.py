@@ -22,6 +22,7 @@ from analysis import (
 from analysis.bayesian import correlated_ttest
 from analysis.bayesian import normalise as normalise_pair
 from analysis.within_subject import holm, paired_comparison
+from pipeline import progress
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
 from pipeline.exhibits.table import BuiltTable, anova_records, format_fixed, format_p, long_values
 from pipeline.measures.hrc import paired_values
@@ -427,7 +428,7 @@ def bayes_estimation(
     other = next(c for c in conditions if c != "negotiation")
     models: dict[str, object] = {}
     rows, records = [], []
-    for k, measure in enumerate(items):
+    for k, measure in enumerate(progress.bar(iterable=items, desc="PyMC", leave=False)):
         wide = paired_values(measures, experiment, measure)
         model_values, other_values = normalise_pair(
             wide["negotiation"].to_numpy(),
