@@ -3,8 +3,9 @@
 On the synthetic individual Distance-condition training trials (10 participants x 8 characters,
 downsampled x15) of the main config: one population of random parameter sets scored
 (a) padded to the longest trial, one call (the baseline), (b) in length buckets, (c) in
-buckets on two threads as the fitter does. Then the negotiation layer (two coupled fields)
-on the dyadic Distance trials it trains on (Section 4.6's style-balanced few). Needs
+buckets on two threads as the fitter does. Then the negotiation layer (two fields riding on
+the recorded policy activations, coupled both ways) on the dyadic Distance trials it trains
+on (Section 4.6's style-balanced few). Needs
 `make reproduce` (or the fit_input targets) to have written results/motion/*/fit_input.parquet.
 
     .venv/bin/python -m benchmarks.bench_policy_fit [--population 200]
@@ -21,15 +22,20 @@ import numpy as np
 import yaml
 from threadpoolctl import threadpool_limits
 
+from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, layer_inputs, replay_layer
 from dnf_core.policies import PARAMETERS, error_rate, replay, replay_error
 from pipeline.chapter4.fit import (
     BOUNDS,
+    NEGOTIATION_BOUNDS,
     as_params,
+    box,
     negotiation_training,
     split_groups,
     trial_rows,
 )
-from pipeline.chapter4.scenes import Grid, load_scenes
+from pipeline.chapter4.run import Chapter4Settings
+from pipeline.chapter4.scenes import load_scenes
+from pipeline.task_geometry import Grid
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -56,9 +62,16 @@ def training_scenes(
     split = split_groups(
         index.frame["group"].unique().tolist(), config["seed"], section["train_share"]
     )
-    chosen = (
-        negotiation_training(index, split, logs, section, config["seed"]) if negotiation else None
+    settings = Chapter4Settings(
+        seed=config["seed"],
+        profile=section["profile"],
+        optimiser={},
+        grid_cell_m=section["grid_cell_m"],
+        train_share=section["train_share"],
+        substeps=section["substeps"],
+        negotiation_training=section["negotiation_training"],
     )
+    chosen = negotiation_training(index, split, logs, settings) if negotiation else None
     if chosen is not None:
         return scenes.subset(trial_rows(index, chosen))
     return scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
@@ -72,27 +85,14 @@ def timed(label: str, fn, field_steps: int, fields: int = 1) -> float:
     return wall
 
 
-def bench(experiment: str, negotiation: bool, genes: np.ndarray, config: dict) -> None:
-    scenes = training_scenes(experiment, config, negotiation)
-    useful = int(scenes.valid.sum()) * len(genes)
-    fields = 2 if negotiation else 1
-    print(
-        f"{experiment}{' + negotiation' if negotiation else ''}: {scenes.n_trials} trials, "
-        f"population {len(genes)}, {useful} useful field-steps per field"
-    )
-
-    def padded():
-        return error_rate(replay(as_params(genes), scenes, negotiation=negotiation), scenes)
-
-    def bucketed(part=genes):
-        return replay_error(as_params(part), scenes, 4, negotiation=negotiation)
-
+def _compare(label: str, padded, bucketed, genes: np.ndarray, useful: int, fields: int) -> None:
     def threaded(blas_threads):
         with threadpool_limits(blas_threads), ThreadPoolExecutor(2) as pool:
             return np.concatenate(list(pool.map(bucketed, np.array_split(genes, 2))))
 
-    base = timed("padded, one call (baseline)", padded, useful, fields)
-    buckets = timed("4 length buckets, one call", bucketed, useful, fields)
+    print(f"{label}: population {len(genes)}, {useful} useful field-steps per field")
+    base = timed("padded, one call (baseline)", lambda: padded(genes), useful, fields)
+    buckets = timed("4 length buckets, one call", lambda: bucketed(genes), useful, fields)
     two = timed("4 buckets, 2 threads x 2 BLAS threads", lambda: threaded(2), useful, fields)
     one = timed("4 buckets, 2 threads x 1 BLAS thread", lambda: threaded(1), useful, fields)
     print(
@@ -101,15 +101,49 @@ def bench(experiment: str, negotiation: bool, genes: np.ndarray, config: dict) -
     )
 
 
+def bench_policy(config: dict, population: int) -> None:
+    scenes = training_scenes("individual", config, False)
+    bounds = box(BOUNDS, PARAMETERS)
+    genes = np.random.default_rng(0).uniform(bounds[:, 0], bounds[:, 1], (population, 9))
+    _compare(
+        f"individual, Distance policy: {scenes.n_trials} trials",
+        lambda g: error_rate(replay(as_params(g), scenes), scenes),
+        lambda g: replay_error(as_params(g), scenes, 4),
+        genes,
+        int(scenes.valid.sum()) * population,
+        1,
+    )
+
+
+def bench_layer(config: dict, population: int) -> None:
+    scenes = training_scenes("dyadic", config, True)
+    bounds = box(BOUNDS, PARAMETERS)
+    policy = as_params(np.random.default_rng(1).uniform(bounds[:, 0], bounds[:, 1], (1, 9)))
+    inputs = layer_inputs(policy, scenes)
+    layer = box(NEGOTIATION_BOUNDS, NEGOTIATION_PARAMETERS)
+    genes = np.random.default_rng(0).uniform(layer[:, 0], layer[:, 1], (population, 7))
+
+    def padded(g):
+        own, _ = replay_layer(as_params(g, NEGOTIATION_PARAMETERS), inputs)
+        return ((own != inputs.labels[None]) & inputs.valid[None]).sum(axis=(1, 2))
+
+    _compare(
+        f"dyadic, negotiation layer: {scenes.n_trials} agent-trials",
+        padded,
+        lambda g: layer_error(as_params(g, NEGOTIATION_PARAMETERS), inputs, 4),
+        genes,
+        int(scenes.valid.sum()) * population,
+        2,
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--population", type=int, default=40)
     args = parser.parse_args()
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    bounds = np.array([BOUNDS[p] for p in PARAMETERS])
-    genes = np.random.default_rng(0).uniform(bounds[:, 0], bounds[:, 1], (args.population, 9))
-    for experiment, negotiation in (("individual", False), ("dyadic", True)):
-        bench(experiment, negotiation, genes, config)
+    bench_policy(config, args.population)
+    bench_layer(config, args.population)
 
 
 if __name__ == "__main__":

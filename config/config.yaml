@@ -19,7 +19,11 @@ synthetic:
   motion:                              # the human-human experiments, Section 4.4
     individuals_per_condition: 15
     dyads_per_condition: 12
-    adherence: {distance: 0.9, colour_distance: 0.9, uninstructed: 0.85}   # assumptions
+    # Mean adherence to the distance rule per condition, and its shift by dyad style: the
+    # simulator sets how well any model can do (assumptions; uninstructed at least as
+    # rule-following as Distance, the thesis's ordering).
+    adherence: {distance: 0.9, colour_distance: 0.9, uninstructed: 0.92}
+    style_adherence: {serial: 0.0, parallel: 0.0}
     parallel_share: {distance: 0.5, colour: 0.25, colour_distance: 0.5, uninstructed: 0.5}
   interviews:
     agreement: 0.7                     # an assumption: the thesis does not cross Q2 with Q3
@@ -27,19 +31,34 @@ synthetic:
 motion:
   downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
 
-# Chapter 4 model fits (Sections 4.5-4.8). "quick" is the default and CI's budget; "thesis"
-# is the thesis's GA (population 200, stop after 50 stall generations).
+# Chapter 4 model fits (Sections 4.5-4.8). A profile names the optimiser and its budget:
+# "thesis" is the thesis's GA (population 200, stop after 50 stall generations), "cmaes"
+# CMA-ES at a similar number of evaluations, "quick" (the default and CI's) a short GA that
+# starts from the parameters pinned in `start` (a thesis-profile fit, with its provenance).
 chapter4:
   profile: quick
   profiles:
-    quick: {population: 16, max_generations: 4, stall_generations: 50}
-    thesis: {population: 200, max_generations: 1000, stall_generations: 50}
+    quick: {optimizer: ga, population: 24, max_generations: 4, stall_generations: 50}
+    thesis: {optimizer: ga, population: 200, max_generations: 1000, stall_generations: 50}
+    cmaes: {optimizer: cmaes, evaluations: 20000, population: 16, sigma0: 0.25, stall_generations: 50}
+  replicates: 3                        # seeded fits of every model, for the spread over seeds
+  start: null                          # pinned starting parameters (YAML), or null
   grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
   train_share: 0.667                   # Section 4.6: two thirds of the participants train
   substeps: 1                          # field steps per downsampled sample
   # Section 4.6: the negotiation layer trains on 3 trials of mainly serial and 3 of mainly
   # parallel (training) dyads; null trains on every trial of the training dyads.
   negotiation_training: {serial: 3, parallel: 3}
+  # Parameter recovery: synthetic people who decide with a Distance DNF of known parameters
+  # (the reference scaled by seeded log-normal factors of log-SD `spread`, one set each),
+  # fitted from the search box with `profile`.
+  recovery:
+    sets: 3
+    participants: 6                    # Distance-condition individuals per set
+    sensory_noise_m: 0.01              # SD of the wrist position a person's field senses
+    spread: 0.3
+    reference: {tau: 8, h: -3, c_e: 25, s_e: 3, c_i: 20, s_i: 8, beta: 3, c_gi: -0.1, s_w: 4}
+    profile: {optimizer: ga, population: 40, max_generations: 12, stall_generations: 50}
 
 analysis:
   alpha: 0.05                          # Jarque-Bera significance level (MATLAB default)

@@ -12,3 +12,9 @@ synthetic:
 bayes_estimation:
   draws: 300
   tune: 300
+
+chapter4:
+  recovery:
+    sets: 2
+    participants: 4
+    profile: {population: 16, max_generations: 3}

@@ -6,7 +6,15 @@ in one call. No file I/O, no config: arrays and parameters in, arrays out.
 """
 
 from dnf_core.architecture import Architecture, Connection
-from dnf_core.elements import GaussStimulus, MemoryTrace, MixtureKernel, NeuralField, gauss_kernel
+from dnf_core.elements import (
+    GaussStimulus,
+    MemoryTrace,
+    MixtureKernel,
+    ModulatedField,
+    NeuralField,
+    ScheduledInput,
+    gauss_kernel,
+)
 from dnf_core.kernels import axis_operator, gauss_profile, gauss_taps, kernel_range
 from dnf_core.parallel import ShardedSimulation, split_sets
 from dnf_core.readout import NO_DECISION, activation_at, best_candidate
@@ -19,7 +27,9 @@ __all__ = [
     "GaussStimulus",
     "MemoryTrace",
     "MixtureKernel",
+    "ModulatedField",
     "NeuralField",
+    "ScheduledInput",
     "ShardedSimulation",
     "Simulation",
     "activation_at",

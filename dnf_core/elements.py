@@ -179,9 +179,6 @@ class MixtureKernel:
     one with non-zero amplitude (LateralInteractions1D). Output starts at 0. Used for
     lateral interactions and for field-to-field couplings alike.
 
-    A 2D kernel with ``split_inhibition`` also keeps its inhibitory part
-    -c_i G_i * f + c_gi sum(f) as the component ``inhibition`` (output = excitation +
-    inhibition), so a coupling that is this inhibition costs no second convolution.
     """
 
     name: str
@@ -194,11 +191,8 @@ class MixtureKernel:
     circular: bool = True
     normalized: bool = True
     cutoff: float = 5.0
-    split_inhibition: bool = False
 
     def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
-        if self.split_inhibition and len(self.shape) != 2:
-            raise ValueError(f"{self.name}: split_inhibition is implemented for 2D kernels")
         c_e, s_e, c_i, s_i, c_gi = (
             per_set(v, n_sets, float) for v in (self.c_e, self.s_e, self.c_i, self.s_i, self.c_gi)
         )
@@ -229,8 +223,6 @@ class MixtureKernel:
                 [axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1
             )
             state["_mx"], state["_my"] = mx.astype(dtype), my.astype(dtype)
-            if self.split_inhibition:
-                state["inhibition"] = np.zeros_like(state["output"])
         else:
             raise ValueError("kernels of 1 or 2 dimensions are supported")
         return state
@@ -247,22 +239,15 @@ class MixtureKernel:
         if out is None:
             out = np.empty_like(f)
         mx, my = state["_mx"], state["_my"]
-        inhibition = state.get("inhibition")
         # a few parameter sets at a time keep the operands in cache (about 20% faster at P=200)
         for start in range(0, n_sets, CHUNK):
             part = slice(start, start + CHUNK)
             passed = np.matmul(f[part].reshape(-1, n_trials * ny, nx), mx[part])  # (p, T*ny, 2nx)
             passed = passed.reshape(-1, n_trials, ny, 2 * nx)
             exc = np.matmul(my[part, None, :, :ny], passed[..., :nx])
-            inh = np.matmul(my[part, None, :, ny:], passed[..., nx:])
-            if inhibition is not None:
-                np.add(inh, total[part], out=inhibition[part])
-                np.add(exc, inhibition[part], out=out[part])
-            else:
-                exc += inh
-                out[part] = exc
-        if inhibition is None:
-            out += total
+            exc += np.matmul(my[part, None, :, ny:], passed[..., nx:])
+            out[part] = exc
+        out += total
         return out
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
@@ -340,4 +325,72 @@ class MemoryTrace:
             p += (dt / state["_tau_p"]) * rate
 
 
-Element = NeuralField | GaussStimulus | MixtureKernel | MemoryTrace
+@dataclass(kw_only=True)
+class ScheduledInput:
+    """A pattern given per step (COSIVINA's TimedCustomStimulus, for recorded activations):
+    ``values(step)`` returns an array broadcastable to (P, T, *shape)."""
+
+    name: str
+    shape: tuple[int, ...]
+    values: Callable[[int], np.ndarray]
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        return {"output": self._render(0, (n_sets, n_trials), dtype)}
+
+    def _render(self, time: int, batch: tuple[int, int], dtype) -> np.ndarray:
+        values = np.asarray(self.values(time), dtype=dtype)
+        return np.broadcast_to(values, (*batch, *self.shape))
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        out = state["output"]
+        state["output"] = self._render(time, out.shape[:2], out.dtype)
+
+
+@dataclass(kw_only=True)
+class ModulatedField:
+    """A field riding on another field's activation: the negotiation layer of Section
+    4.5.4 in this project's reading (no COSIVINA element does this).
+
+    Its activation is ``base + d``, where the first input is the base activation (a
+    trained policy field's, recorded) and ``tau dd/dt = -d + sum(other inputs)`` with d
+    starting at 0; its output is f(base + d) = 1/(1+exp(-beta (base + d))). With no other
+    input, d stays 0 and the field is its base exactly, so a layer of such fields with its
+    couplings off makes exactly the decisions of the fields it rides on.
+    """
+
+    name: str
+    shape: tuple[int, ...]
+    tau: Param
+    beta: Param
+
+    def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
+        tau, beta = (
+            _expand(per_set(v, n_sets, dtype), len(self.shape)) for v in (self.tau, self.beta)
+        )
+        zeros = np.zeros((n_sets, n_trials, *self.shape), dtype=dtype)
+        return {
+            "deviation": zeros,
+            "activation": zeros.copy(),
+            "output": np.full_like(zeros, 0.5),
+            "_tau": tau,
+            "_half_beta": beta / 2,
+            "_rate": np.empty_like(tau),
+            "_buffer": np.empty_like(zeros),
+        }
+
+    def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
+        base, *drives = inputs
+        d, total = state["deviation"], state["_buffer"]
+        np.negative(d, out=total)
+        for value in drives:
+            total += value
+        np.divide(dt, state["_tau"], out=state["_rate"])
+        total *= state["_rate"]
+        d += total
+        np.add(base, d, out=state["activation"])
+        _sigmoid(state["activation"], state["_half_beta"], out=state["output"])
+
+
+Element = (
+    NeuralField | GaussStimulus | MixtureKernel | MemoryTrace | ScheduledInput | ModulatedField
+)

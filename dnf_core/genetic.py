@@ -40,6 +40,7 @@ class GASettings:
     mutation_eta: float = 20.0
     seed: int = 0
     chunks: int = 1  # pieces the population is split into for an executor
+    start: tuple[float, ...] | None = None  # an individual of the first generation (a warm start)
 
 
 @dataclass
@@ -71,12 +72,13 @@ class _Individual(list):
         self.fitness = _Scaled((expectation,))
 
 
-def _score(
-    objective: Objective, population: np.ndarray, settings: GASettings, executor
+def score_population(
+    objective: Objective, population: np.ndarray, chunks: int = 1, executor=None
 ) -> np.ndarray:
-    if executor is None or settings.chunks <= 1:
+    """objective over the whole population, in `chunks` pieces on a map-style executor."""
+    if executor is None or chunks <= 1:
         return np.asarray(objective(population), dtype=float)
-    pieces = np.array_split(population, settings.chunks)
+    pieces = np.array_split(population, chunks)
     return np.concatenate([np.asarray(s, dtype=float) for s in executor.map(objective, pieces)])
 
 
@@ -152,7 +154,9 @@ def fit(
     rng = np.random.default_rng(settings.seed)
     if resume is None:
         population = rng.uniform(bounds[:, 0], bounds[:, 1], (settings.population, len(bounds)))
-        scores = _score(objective, population, settings, executor)
+        if settings.start is not None:
+            population[0] = np.clip(settings.start, bounds[:, 0], bounds[:, 1])
+        scores = score_population(objective, population, settings.chunks, executor)
         state = GAState(0, population, scores, [float(scores.min())])
         state.rng_state = rng.bit_generator.state
         if on_generation:
@@ -166,7 +170,7 @@ def fit(
         scores = np.concatenate(
             [
                 np.sort(state.scores)[:n_elite],
-                _score(objective, population[n_elite:], settings, executor),
+                score_population(objective, population[n_elite:], settings.chunks, executor),
             ]
         )
         state = GAState(

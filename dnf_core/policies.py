@@ -9,14 +9,7 @@ whose cell carries the highest supra-threshold activation, or no decision.
 - Policy integrator (4.5.3): the same field, but only the blocks on the colour policy's
   shortlist (the colour `dnf_core.colour_policy` selects) are stimulated, so the distance
   rule chooses among them.
-- Negotiation layer (4.5.4): the own field and a field simulating the partner (fed the
-  partner's wrist), each with the lateral kernel of Eq 4.2, coupled both ways through the
-  kernel's inhibitory part (c_i, s_i, c_gi): where the partner's simulated decision forms
-  a peak, the own field is inhibited. Our reading of "the interaction kernel ... of two
-  DNFs ... is adjusted": the nine parameters keep their names and meaning, and the
-  coupling reuses the inhibition, which is what the thesis says differs between serial
-  (more global) and parallel (more local inhibition) dyads. Each coupling is then the
-  source field's own lateral inhibition: one convolution serves both.
+- The negotiation layer (4.5.4) sits on top of these fields: `dnf_core.negotiation`.
 
 Every parameter is a (P,) array, one entry per parameter set (a GA population), and all
 trials run together: one call replays P x T trials.
@@ -24,6 +17,7 @@ trials run together: one call replays P x T trials.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,8 +38,9 @@ class Scenes:
 
     blocks (T, K, 2) block centres; present (T, S, K) whether block k is on the table (and,
     for the integrator, on the shortlist); wrist (T, S, 2); valid (T, S) False on padding;
-    labels (T, S) the block grasped next, 1..K, or NO_BLOCK; partner_wrist (T, S, 2) the
-    other agent's wrist, for the negotiation layer.
+    labels (T, S) the block grasped next, 1..K, or NO_BLOCK; for dyads partner_wrist
+    (T, S, 2) and partner_labels (T, S), the other agent's at the same samples (for the
+    negotiation layer and its partner field).
     """
 
     shape: tuple[int, int]
@@ -55,6 +50,7 @@ class Scenes:
     valid: np.ndarray
     labels: np.ndarray
     partner_wrist: np.ndarray | None = None
+    partner_labels: np.ndarray | None = None
 
     @property
     def n_trials(self) -> int:
@@ -64,19 +60,18 @@ class Scenes:
     def n_samples(self) -> int:
         return self.present.shape[1]
 
+    def _cut(self, trials, samples: slice) -> Scenes:
+        per_sample = ("present", "wrist", "valid", "labels", "partner_wrist", "partner_labels")
+        changes = {
+            name: None if getattr(self, name) is None else getattr(self, name)[trials, samples]
+            for name in per_sample
+        }
+        return dataclasses.replace(self, blocks=self.blocks[trials], **changes)
+
     def trimmed(self) -> Scenes:
         """The same scenes without the padding after the longest trial."""
         n = int(self.valid.sum(axis=1).max()) if self.n_trials else 0
-        partner = None if self.partner_wrist is None else self.partner_wrist[:, :n]
-        return Scenes(
-            self.shape,
-            self.blocks,
-            self.present[:, :n],
-            self.wrist[:, :n],
-            self.valid[:, :n],
-            self.labels[:, :n],
-            partner,
-        )
+        return self._cut(slice(None), slice(0, n))
 
     def length_buckets(self, buckets: int) -> list[np.ndarray]:
         """Trial indices in about equal groups of similar length (shortest first)."""
@@ -85,15 +80,19 @@ class Scenes:
 
     def subset(self, trials: np.ndarray) -> Scenes:
         """The scenes of some trials only."""
-        partner = None if self.partner_wrist is None else self.partner_wrist[trials]
-        return Scenes(
-            self.shape,
-            self.blocks[trials],
-            self.present[trials],
-            self.wrist[trials],
-            self.valid[trials],
-            self.labels[trials],
-            partner,
+        return self._cut(trials, slice(None))
+
+    def as_seen_by_partner(self) -> Scenes:
+        """The same trials with the partner's wrist and labels in place of the agent's:
+        what an internal simulation of the partner is fed and scored on."""
+        if self.partner_wrist is None or self.partner_labels is None:
+            raise ValueError("these scenes have no partner (dyadic scenes have one)")
+        return dataclasses.replace(
+            self,
+            wrist=self.partner_wrist,
+            labels=self.partner_labels,
+            partner_wrist=self.wrist,
+            partner_labels=self.labels,
         )
 
 
@@ -130,7 +129,7 @@ def _wrist_stimulus(name, wrists, params, scenes, clock, stimuli) -> GaussStimul
     )
 
 
-def _kernel(name: str, shape, params, split_inhibition: bool = False) -> MixtureKernel:
+def _kernel(name: str, shape, params) -> MixtureKernel:
     return MixtureKernel(
         name=name,
         shape=shape,
@@ -140,7 +139,6 @@ def _kernel(name: str, shape, params, split_inhibition: bool = False) -> Mixture
         s_i=params["s_i"],
         c_gi=params["c_gi"],
         circular=False,
-        split_inhibition=split_inhibition,
     )
 
 
@@ -149,18 +147,12 @@ def table_field(
     scenes: Scenes,
     clock: SampleClock,
     stimuli: StimulusSettings = StimulusSettings(),
-    negotiation: bool = False,
 ) -> Architecture:
-    """The 2D table-top field of Eq 4.1-4.2 with block and wrist stimuli (Distance policy);
-    with negotiation, a second field simulating the partner, coupled to it (Section 4.5.4)."""
+    """The 2D table-top field of Eq 4.1-4.2 with block and wrist stimuli (Distance policy;
+    the integrator when `scenes.present` is the colour shortlist)."""
 
     def block_amplitude(_step: int) -> np.ndarray:
         return stimuli.block_amplitude * scenes.present[:, clock.sample]
-
-    def field(name: str) -> NeuralField:
-        return NeuralField(
-            name=name, shape=scenes.shape, tau=params["tau"], h=params["h"], beta=params["beta"]
-        )
 
     blocks = GaussStimulus(
         name="blocks",
@@ -170,38 +162,29 @@ def table_field(
         amplitude=block_amplitude,
         circular=False,
     )
-    own = _wrist_stimulus("wrist", scenes.wrist, params, scenes, clock, stimuli)
-    if not negotiation:
-        elements = [blocks, own, field("u"), _kernel("lateral", scenes.shape, params)]
-        links = [("blocks", "u"), ("wrist", "u"), ("u", "lateral"), ("lateral", "u")]
-    else:
-        if scenes.partner_wrist is None:
-            raise ValueError("the negotiation layer needs scenes with partner_wrist")
-        partner = _wrist_stimulus(
-            "partner_wrist", scenes.partner_wrist, params, scenes, clock, stimuli
-        )
-        elements = [
-            blocks,
-            own,
-            partner,
-            field("u"),
-            field("v"),
-            _kernel("lateral", scenes.shape, params, split_inhibition=True),
-            _kernel("partner_lateral", scenes.shape, params, split_inhibition=True),
-        ]
-        links = [
-            ("blocks", "u"),
-            ("wrist", "u"),
-            ("blocks", "v"),
-            ("partner_wrist", "v"),
-            ("u", "lateral"),
-            ("lateral", "u"),
-            ("v", "partner_lateral"),
-            ("partner_lateral", "v"),
-            ("partner_lateral.inhibition", "u"),
-            ("lateral.inhibition", "v"),
-        ]
+    elements = [
+        blocks,
+        _wrist_stimulus("wrist", scenes.wrist, params, scenes, clock, stimuli),
+        NeuralField(
+            name="u", shape=scenes.shape, tau=params["tau"], h=params["h"], beta=params["beta"]
+        ),
+        _kernel("lateral", scenes.shape, params),
+    ]
+    links = [("blocks", "u"), ("wrist", "u"), ("u", "lateral"), ("lateral", "u")]
     return Architecture.from_links(elements, links)
+
+
+def _as_sets(params: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    return {k: np.atleast_1d(np.asarray(params[k], dtype=float)) for k in PARAMETERS}
+
+
+def read_decisions(activation: np.ndarray, blocks: np.ndarray, present: np.ndarray) -> np.ndarray:
+    """Section 4.7's readout: the block (1..K) whose cell carries the highest supra-threshold
+    activation among those present, else NO_BLOCK. activation (..., T, *shape), blocks
+    (T, K, 2), present (T, K) -> (..., T)."""
+    values = activation_at(activation, blocks)
+    best = best_candidate(values, 0.0, valid=present)
+    return np.where(best == NO_DECISION, NO_BLOCK, best + 1)
 
 
 def replay(
@@ -210,24 +193,49 @@ def replay(
     substeps: int = 1,
     stimuli: StimulusSettings = StimulusSettings(),
     dtype: type = np.float32,
-    negotiation: bool = False,
 ) -> np.ndarray:
-    """Predicted block (1..K, or NO_BLOCK) per parameter set, trial and sample: (P, T, S),
-    read off the own field u."""
-    params = {k: np.atleast_1d(np.asarray(params[k], dtype=float)) for k in PARAMETERS}
+    """Predicted block (1..K, or NO_BLOCK) per parameter set, trial and sample: (P, T, S)."""
+    params = _as_sets(params)
     clock = SampleClock()
-    architecture = table_field(params, scenes, clock, stimuli, negotiation)
     n_sets = len(params["tau"])
-    sim = Simulation(architecture, n_sets=n_sets, n_trials=scenes.n_trials, dtype=dtype)
+    sim = Simulation(
+        table_field(params, scenes, clock, stimuli),
+        n_sets=n_sets,
+        n_trials=scenes.n_trials,
+        dtype=dtype,
+    )
     predictions = np.full((n_sets, scenes.n_trials, scenes.n_samples), NO_BLOCK, dtype=np.int8)
     for sample in range(scenes.n_samples):
         clock.sample = sample
         for _ in range(substeps):
             sim.step()
-        values = activation_at(sim.get("u", "activation"), scenes.blocks)  # (P, T, K)
-        best = best_candidate(values, 0.0, valid=scenes.present[:, sample])
-        predictions[..., sample] = np.where(best == NO_DECISION, NO_BLOCK, best + 1)
+        predictions[..., sample] = read_decisions(
+            sim.get("u", "activation"), scenes.blocks, scenes.present[:, sample]
+        )
     return predictions
+
+
+def policy_activation(
+    params: dict[str, np.ndarray],
+    scenes: Scenes,
+    substeps: int = 1,
+    stimuli: StimulusSettings = StimulusSettings(),
+    dtype: type = np.float32,
+) -> np.ndarray:
+    """The activation of one trained policy field after every step, (T, S * substeps,
+    *shape): what the negotiation layer rides on (`dnf_core.negotiation`)."""
+    params = {k: v[:1] for k, v in _as_sets(params).items()}
+    clock = SampleClock()
+    sim = Simulation(
+        table_field(params, scenes, clock, stimuli), n_trials=scenes.n_trials, dtype=dtype
+    )
+    out = np.empty((scenes.n_trials, scenes.n_samples * substeps, *scenes.shape), dtype=dtype)
+    for sample in range(scenes.n_samples):
+        clock.sample = sample
+        for k in range(substeps):
+            sim.step()
+            out[:, sample * substeps + k] = sim.get("u", "activation")[0]
+    return out
 
 
 def replay_error(
@@ -265,24 +273,18 @@ def record_activation(
     samples: list[int],
     substeps: int = 1,
     stimuli: StimulusSettings = StimulusSettings(),
-    negotiation: bool = False,
-) -> dict[str, np.ndarray]:
-    """Activation of the own field u (and the simulated partner v) after each of the given
-    samples, in increasing order, for the first parameter set:
-    {"u": (len(samples), T, *shape), ...}. For figures."""
+) -> np.ndarray:
+    """Activation of the field after each of the given samples, in increasing order, for
+    the first parameter set: (len(samples), T, *shape). For figures."""
     samples = sorted(set(samples))
-    params = {k: np.atleast_1d(np.asarray(params[k], dtype=float))[:1] for k in PARAMETERS}
+    params = {k: v[:1] for k, v in _as_sets(params).items()}
     clock = SampleClock()
-    sim = Simulation(
-        table_field(params, scenes, clock, stimuli, negotiation), n_trials=scenes.n_trials
-    )
-    names = ["u", "v"] if negotiation else ["u"]
-    frames: dict[str, list[np.ndarray]] = {n: [] for n in names}
+    sim = Simulation(table_field(params, scenes, clock, stimuli), n_trials=scenes.n_trials)
+    frames = []
     for sample in range(max(samples) + 1):
         clock.sample = sample
         for _ in range(substeps):
             sim.step()
         if sample in samples:
-            for n in names:
-                frames[n].append(sim.get(n, "activation")[0].copy())
-    return {n: np.stack(v) for n, v in frames.items()}
+            frames.append(sim.get("u", "activation")[0].copy())
+    return np.stack(frames)

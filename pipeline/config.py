@@ -35,6 +35,12 @@ def validate(config: Mapping, source: str) -> None:
                 f"{source}: key 'chapter4.profile': {section.get('profile')!r} is not defined; "
                 f"expected one of {sorted(section.get('profiles', {}))}"
             )
+        start = section.get("start")
+        if start is not None and not Path(start).is_file():
+            lines.append(
+                f"{source}: key 'chapter4.start': {start!r} is not a file; expected a YAML "
+                "file of pinned starting parameters, or null"
+            )
     if lines:
         raise InputError("\n".join(lines))
 

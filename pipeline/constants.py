@@ -127,10 +127,27 @@ DYAD_GENDER_MIX = MappingProxyType({"MM": 16, "FF": 16, "MF": 16})  # Section 4.
 
 
 # Chapter 4's models: each individual policy model and the condition it is fitted to
-# (Table 4.1), and each dyadic condition with a negotiation layer and the individual model
-# it builds on (the colour conditions use the integrator: the colour shortlist, distance
-# among it).
+# (Table 4.1, Table 4.2 rows 1-2).
 INDIVIDUAL_MODELS = MappingProxyType({"distance": "distance", "colour_distance": "colour_distance"})
-NEGOTIATION_MODELS = MappingProxyType(
-    {"distance": "distance", "colour": "colour_distance", "colour_distance": "colour_distance"}
+
+
+@dataclass(frozen=True)
+class NegotiationLayer:
+    """One fitted negotiation layer (Table 4.2 rows 3-6): the dyadic condition it is fitted
+    to, the individual model it rides on (the colour conditions use the integrator: the
+    colour shortlist, distance among it), and the styles of its training dyads ("mixed":
+    Section 4.6's serial and parallel trials; "serial": turn-taking only, Table 4.2's row 6)."""
+
+    condition: str
+    model: str
+    styles: str = "mixed"
+
+
+NEGOTIATION_LAYERS = MappingProxyType(
+    {
+        "distance": NegotiationLayer("distance", "distance"),
+        "colour": NegotiationLayer("colour", "colour_distance"),
+        "colour_distance": NegotiationLayer("colour_distance", "colour_distance"),
+        "colour_distance_serial": NegotiationLayer("colour_distance", "colour_distance", "serial"),
+    }
 )

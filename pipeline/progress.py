@@ -26,5 +26,6 @@ def console() -> TextIO:
 
 
 def bar(**options) -> tqdm:
-    """A tqdm bar on the console (options as tqdm's)."""
-    return tqdm(file=console(), dynamic_ncols=True, **options)
+    """A tqdm bar on the console (options as tqdm's); none when the console is not a
+    terminal (a CI log), where the job's log lines say the same."""
+    return tqdm(file=console(), dynamic_ncols=True, disable=None, **options)

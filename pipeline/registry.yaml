@@ -45,6 +45,12 @@ tables:
     reported: ["4.9"]
     label: "Section 4.9 correlations"
     caption: "Correlation of dyad accuracy (with the negotiation layer) with the dyad's demographic differences (Section 4.9)."
+  - id: table_recovery
+    chapter: "4"
+    rule: recovery_exhibits
+    label: "Parameter recovery"
+    reported: "none"
+    caption: "Recovery of the Distance policy's parameters from people who decide with a DNF of known parameters: per generating set the true and recovered values, the fitted model's test accuracy beside the generating model's own (the ceiling), and which parameters the data pin down."
   - id: table_5_1
     chapter: "5"
     builder: normality_effect
@@ -447,6 +453,11 @@ figures:
     chapter: "4"
     rule: chapter4_figures
     caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer."
+  - id: fig_recovery
+    chapter: "4"
+    rule: recovery_exhibits
+    label: "Parameter recovery"
+    caption: "Recovered against true parameters (each scaled to its search box), one point per generating set, and each set's test accuracy, the generating model beside the fitted one."
   - id: anim_trial_distance
     chapter: "4"
     rule: chapter4_figures

@@ -12,6 +12,7 @@ the digit's height runs along +x from d (bottom) to a (top).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
@@ -110,3 +111,25 @@ def rest_xy(agent: str, handedness: str) -> np.ndarray:
 def table_bounds(margin: float = 0.5) -> tuple[float, float, float]:
     """Half-length, half-width and height (m) within which a wrist sample must lie."""
     return TABLE_SIZE_M[0] / 2 + margin, TABLE_SIZE_M[1] / 2 + margin, 1.0 + margin
+
+
+@dataclass(frozen=True)
+class Grid:
+    """Cells over the table top: rows along y, columns along x, about cell_m metres each
+    (the counts are rounded so that the cells tile the table exactly)."""
+
+    cell_m: float
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (
+            int(round(TABLE_SIZE_M[1] / self.cell_m)),
+            int(round(TABLE_SIZE_M[0] / self.cell_m)),
+        )
+
+    def cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(..., 2) fractional (row, column) of table points; cell centres are whole."""
+        rows, cols = self.shape
+        row = (np.asarray(y) / TABLE_SIZE_M[1] + 0.5) * rows - 0.5
+        col = (np.asarray(x) / TABLE_SIZE_M[0] + 0.5) * cols - 0.5
+        return np.stack([row, col], axis=-1)

@@ -1,28 +1,25 @@
-"""Fitting and scoring the policy models on the motion logs (Sections 4.6-4.8).
+"""What a Chapter 4 fit is made of (Sections 4.6-4.8): split, search box, training trials,
+scores.
 
 - split: a seeded random 2/3 of the participants (dyads) train, the rest test;
-- fit: the GA of `dnf_core.genetic` over the nine field parameters within BOUNDS, the
-  whole population replayed in one batched call per chunk, chunks spread over threads;
-- score: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
+- search boxes: BOUNDS for the nine field parameters of a policy model,
+  NEGOTIATION_BOUNDS for the negotiation layer's seven (its coupling's global term of
+  either sign);
+- the negotiation layer's training trials: Section 4.6's few, by dyad style;
+- scores: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
   says; beside it two baselines on the same samples: the on-table block nearest the wrist,
   and the block most often grasped next in the training samples.
 """
 
 from __future__ import annotations
 
-import contextlib
-import dataclasses
-from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from threadpoolctl import threadpool_limits
 
-from dnf_core.genetic import GASettings, GAState, fit
-from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, StimulusSettings, replay_error
+from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.ingest.motion import log_paths, read_motion_logs
 from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
@@ -40,6 +37,22 @@ BOUNDS = {
     "c_gi": (-1.0, 0.0),
     "s_w": (0.5, 10.0),
 }
+# The negotiation layer: its fields' time scale (steps) and slope, and the coupling kernel
+# of Eq 4.2 between them, with a global term that may excite (c_gi > 0) or inhibit.
+NEGOTIATION_BOUNDS = {
+    "tau": (1.0, 20.0),
+    "beta": (0.5, 10.0),
+    "c_e": (0.0, 40.0),
+    "s_e": (0.5, 6.0),
+    "c_i": (0.0, 40.0),
+    "s_i": (1.0, 15.0),
+    "c_gi": (-0.5, 0.5),
+}
+
+
+def box(bounds: dict, names: Sequence[str]) -> np.ndarray:
+    """(D, 2) search box of the named parameters, in order."""
+    return np.array([bounds[p] for p in names])
 
 
 def split_groups(groups: list[str], seed: int, train_share: float) -> dict[str, str]:
@@ -103,48 +116,10 @@ def trial_rows(index: TrialIndex, trials: pd.DataFrame) -> np.ndarray:
     return np.flatnonzero(keys.isin(pd.MultiIndex.from_frame(trials[["group", "trial"]])))
 
 
-def as_params(vectors: np.ndarray) -> dict[str, np.ndarray]:
-    """(P, 9) GA genes -> the parameter dict of dnf_core.policies."""
-    return {name: vectors[:, k] for k, name in enumerate(PARAMETERS)}
-
-
-@dataclass(frozen=True)
-class FitSettings:
-    ga: GASettings
-    substeps: int = 1
-    workers: int = 2
-    negotiation: bool = False
-    buckets: int = 4  # trials replayed in groups of similar length
-    stimuli: StimulusSettings = StimulusSettings()
-
-
-def fit_policy(
-    scenes: Scenes,
-    settings: FitSettings,
-    resume: GAState | None = None,
-    on_generation: Callable[[GAState], None] | None = None,
-) -> GAState:
-    """Minimise Eq 4.5's error over the training scenes."""
-
-    def objective(genes: np.ndarray) -> np.ndarray:
-        return replay_error(
-            as_params(genes),
-            scenes,
-            settings.buckets,
-            substeps=settings.substeps,
-            stimuli=settings.stimuli,
-            negotiation=settings.negotiation,
-        )
-
-    bounds = np.array([BOUNDS[p] for p in PARAMETERS])
-    ga = dataclasses.replace(settings.ga, chunks=settings.workers)
-    # One BLAS thread per worker (set once for the process: the limit is global): threads on
-    # top of a multi-threaded BLAS oversubscribe the cores (benchmarks/bench_policy_fit.py).
-    blas = threadpool_limits(1) if settings.workers > 1 else contextlib.nullcontext()
-    with blas, ThreadPoolExecutor(max_workers=settings.workers) as executor:
-        return fit(
-            objective, bounds, ga, executor=executor, resume=resume, on_generation=on_generation
-        )
+def as_params(vectors: np.ndarray, names: Sequence[str] = PARAMETERS) -> dict[str, np.ndarray]:
+    """(P, D) parameter vectors -> the parameter dict of dnf_core (policies by default;
+    NEGOTIATION_PARAMETERS for the layer)."""
+    return {name: vectors[:, k] for k, name in enumerate(names)}
 
 
 def nearest_block(scenes: Scenes) -> np.ndarray:

@@ -1,32 +1,30 @@
-"""One Chapter 4 fit from start to result: scenes, split, GA with checkpoints, scoring.
+"""One Chapter 4 fit from start to result: scenes, split, optimiser, scores.
 
-The fit steps of the command line call `fit_individual` and `fit_negotiation_layer`; each
-returns a `FitResult` and the per-sample predictions. A checkpoint is written after every
-generation, so an interrupted fit resumes where it stopped and ends with the same result.
+The fit steps of the command line call `fit_individual` (a policy model, Table 4.1) and
+`fit_negotiation_layer` (the layer on top of an individual model, Table 4.3); each returns
+a `FitResult` and the per-sample predictions. Replicate k of a fit is the same fit with
+the k-th seed spawned for it (`optimise.fit_seed`); the split is the run's, so replicates
+differ by the optimiser's draws only.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import pickle
-import sys
-import time
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from tqdm import tqdm
 
-from dnf_core.genetic import GASettings, GAState, stall_count
-from dnf_core.policies import PARAMETERS, Scenes, replay
-from pipeline import progress
+from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, layer_inputs, replay_layer
+from dnf_core.policies import PARAMETERS, Scenes, replay, replay_error
 from pipeline.chapter4.fit import (
-    FitSettings,
+    BOUNDS,
+    NEGOTIATION_BOUNDS,
     accuracy_summary,
     as_params,
-    fit_policy,
+    box,
     most_frequent_block,
     nearest_block,
     negotiation_training,
@@ -34,37 +32,45 @@ from pipeline.chapter4.fit import (
     split_groups,
     trial_rows,
 )
+from pipeline.chapter4.optimise import Optimum, fit_seed, minimise
 from pipeline.chapter4.result import FitResult
-from pipeline.chapter4.scenes import Grid, TrialIndex, load_scenes
-from pipeline.constants import INDIVIDUAL_MODELS
-from pipeline.io import atomic_path
+from pipeline.chapter4.scenes import TrialIndex, load_scenes
+from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
+from pipeline.task_geometry import Grid
+
+BUCKETS = 4  # trials replayed in groups of similar length
 
 
 @dataclass(frozen=True)
 class Chapter4Settings:
-    """The config values a fit uses (config `chapter4`, its chosen profile resolved)."""
+    """The config values a fit uses (config `chapter4`, its chosen profile resolved).
+
+    start: the starting parameters per fit id (pinned, with provenance; None: none)."""
 
     seed: int
     profile: str
-    ga: Mapping
+    optimiser: Mapping
     grid_cell_m: float
     train_share: float
     substeps: int
     negotiation_training: Mapping | None = None
+    start: Mapping | None = None
 
 
 @dataclass
 class FitJob:
-    """Everything a fit of one condition works on."""
+    """The scenes of one condition, their rows and the run's split of its groups."""
 
     settings: Chapter4Settings
     scenes: Scenes
     index: TrialIndex
     split: dict[str, str]
-    fit: FitSettings
 
     def rows(self, part: str) -> np.ndarray:
         return np.flatnonzero(self.index.frame["group"].map(self.split) == part)
+
+    def score(self, predictions: np.ndarray, scenes: Scenes | None = None) -> dict:
+        return accuracy_summary(predictions, scenes or self.scenes, self.index, self.split)
 
 
 def prepare(
@@ -73,102 +79,69 @@ def prepare(
     logs: Path,
     condition: str,
     shortlist: bool,
-    negotiation: bool,
-    workers: int = 1,
+    partner: bool,
 ) -> FitJob:
-    """Scenes of one condition, the seeded 2/3 split of its groups, and the GA settings."""
+    """Scenes of one condition (the colour shortlist for the integrator, the partner for
+    dyads) and the seeded 2/3 split of its groups."""
     scenes, index = load_scenes(
-        fit_input, logs, condition, Grid(settings.grid_cell_m), shortlist, negotiation
+        fit_input, logs, condition, Grid(settings.grid_cell_m), shortlist, partner
     )
     groups = index.frame["group"].unique().tolist()
-    split = split_groups(groups, settings.seed, settings.train_share)
-    ga = GASettings(seed=settings.seed, **settings.ga)
-    fit = FitSettings(ga=ga, substeps=settings.substeps, workers=workers, negotiation=negotiation)
-    return FitJob(settings, scenes, index, split, fit)
-
-
-def _checkpoint_writer(path: Path, key: dict, console: tqdm, settings: GASettings):
-    """Checkpoint each generation, advance the console's bar and log a line. The bar's
-    total is the earliest generation the stall rule can stop at, so its ETA is a lower
-    bound that moves out whenever the best error improves; `stall` counts generations
-    without improvement."""
-
-    def on_generation(state: GAState) -> None:
-        with atomic_path(path) as tmp:
-            tmp.write_bytes(pickle.dumps({"key": key, "state": state}))
-        stall = stall_count(state.best_history, settings)
-        earliest = state.generation + settings.stall_generations - stall
-        status = {
-            "best": f"{state.best_score:.4f}",
-            "mean": f"{np.mean(state.scores):.4f}",
-            "stall": f"{stall}/{settings.stall_generations}",
-        }
-        console.total = min(settings.max_generations, earliest)
-        console.n = state.generation
-        console.set_postfix(status)
-        console.refresh()
-        fields = " ".join(f"{k} {v}" for k, v in status.items())
-        print(f"generation {state.generation}: {fields}", file=sys.stderr, flush=True)
-
-    return on_generation
-
-
-def _resume(path: Path, key: dict) -> GAState | None:
-    """The checkpoint of an interrupted fit with the same settings, if there is one."""
-    if not path.exists():
-        return None
-    saved = pickle.loads(path.read_bytes())
-    return saved["state"] if saved.get("key") == key else None
-
-
-def run_ga(
-    job: FitJob, name: str, checkpoint: Path, fingerprint: int, train: np.ndarray | None = None
-) -> tuple[GAState, np.ndarray]:
-    """Run (or resume) the GA on the training rows (default: every trial of the training
-    groups); the best set's predictions on all rows. `fingerprint` identifies the input
-    (a resumed checkpoint must come from the same input and settings)."""
-    train = job.rows("train") if train is None else train
-    key = {
-        "name": name,
-        "ga": dataclasses.asdict(job.fit.ga),
-        "settings": dataclasses.asdict(job.settings),
-        "input": fingerprint,
-    }
-    resume = _resume(checkpoint, key)
-    start = time.perf_counter()
-    ga = job.fit.ga
-    with progress.bar(
-        total=min(ga.max_generations, ga.stall_generations),
-        desc=f"GA {name}",
-        unit="gen",
-        initial=resume.generation if resume else 0,
-        leave=False,
-    ) as console:
-        writer = _checkpoint_writer(checkpoint, key, console, ga)
-        state = fit_policy(job.scenes.subset(train), job.fit, resume, writer)
-    print(
-        f"{name}: {state.generation} generations in {time.perf_counter() - start:.1f} s",
-        file=sys.stderr,
+    return FitJob(
+        settings, scenes, index, split_groups(groups, settings.seed, settings.train_share)
     )
-    checkpoint.unlink(missing_ok=True)
-    predictions = replay(
-        as_params(state.best[None, :]),
-        job.scenes,
-        job.fit.substeps,
-        job.fit.stimuli,
-        negotiation=job.fit.negotiation,
-    )[0]
-    return state, predictions
 
 
-def _result(name: str, job: FitJob, state: GAState) -> FitResult:
+def _optimise(
+    job: FitJob,
+    fit_id: str,
+    replicate: int,
+    objective,
+    bounds: dict,
+    names: tuple[str, ...],
+    checkpoint: Path,
+    workers: int,
+) -> tuple[Optimum, int]:
+    settings = job.settings
+    seed = fit_seed(settings.seed, fit_id, replicate)
+    start = (settings.start or {}).get(fit_id)
+    optimum = minimise(
+        objective,
+        box(bounds, names),
+        settings.optimiser,
+        seed=seed,
+        name=f"{fit_id} r{replicate}",
+        checkpoint=checkpoint,
+        identity={"fit": fit_id, "samples": int(job.scenes.valid.sum()), "seed": seed},
+        start=None if start is None else [start["parameters"][p] for p in names],
+        workers=workers,
+    )
+    return optimum, seed
+
+
+def _start_record(job: FitJob, fit_id: str, objective, names) -> dict | None:
+    """A pinned start with its error replayed on this fit's training data beside the error
+    it was recorded with: equal on the cohort it was fitted to, a check that it is that fit."""
+    start = (job.settings.start or {}).get(fit_id)
+    if start is None:
+        return None
+    vector = np.array([[start["parameters"][p] for p in names]])
+    return {**start, "replayed_train_error": float(objective(vector)[0])}
+
+
+def _result(
+    fit_id: str, replicate: int, seed: int, job: FitJob, optimum: Optimum, names
+) -> FitResult:
     return FitResult(
-        model=name,
+        model=fit_id,
+        replicate=replicate,
+        seed=seed,
         profile=job.settings.profile,
-        ga=dataclasses.asdict(job.fit.ga),
-        generations=state.generation,
-        train_error=state.best_score,
-        parameters=dict(zip(PARAMETERS, map(float, state.best), strict=True)),
+        optimiser=dict(job.settings.optimiser),
+        generations=optimum.generations,
+        evaluations=optimum.evaluations,
+        train_error=optimum.score,
+        parameters=dict(zip(names, map(float, optimum.best), strict=True)),
         split=job.split,
     )
 
@@ -176,6 +149,7 @@ def _result(name: str, job: FitJob, state: GAState) -> FitResult:
 def fit_individual(
     settings: Chapter4Settings,
     model: str,
+    replicate: int,
     fit_input: Path,
     logs: Path,
     checkpoint: Path,
@@ -183,69 +157,105 @@ def fit_individual(
 ) -> tuple[FitResult, pd.DataFrame]:
     """An individual policy model (Table 4.1) fitted to its condition; for the Distance
     model also its score on the uninstructed condition (Section 4.8)."""
-    job = prepare(
-        settings,
-        fit_input,
-        logs,
-        INDIVIDUAL_MODELS[model],
-        model == "colour_distance",
-        False,
-        workers,
+    condition = INDIVIDUAL_MODELS[model]
+    job = prepare(settings, fit_input, logs, condition, model == "colour_distance", False)
+    train = job.scenes.subset(job.rows("train"))
+
+    def objective(genes: np.ndarray) -> np.ndarray:
+        return replay_error(as_params(genes), train, BUCKETS, substeps=settings.substeps)
+
+    optimum, seed = _optimise(
+        job, model, replicate, objective, BOUNDS, PARAMETERS, checkpoint, workers
     )
-    state, predictions = run_ga(job, model, checkpoint, Path(fit_input).stat().st_size)
-    result = _result(model, job, state)
-    frequent = np.full_like(predictions, most_frequent_block(job.scenes.subset(job.rows("train"))))
+    result = _result(model, replicate, seed, job, optimum, PARAMETERS)
+    result.start = _start_record(job, model, objective, PARAMETERS)
+    predictions = replay(result.parameter_arrays(), job.scenes, settings.substeps)[0]
+    frequent = np.full_like(predictions, most_frequent_block(train))
     result.accuracy = {
-        name: accuracy_summary(pred, job.scenes, job.index, job.split)
-        for name, pred in (
-            ("model", predictions),
-            ("nearest_block", nearest_block(job.scenes)),
-            ("most_frequent_block", frequent),
-        )
+        "model": job.score(predictions),
+        "nearest_block": job.score(nearest_block(job.scenes)),
+        "most_frequent_block": job.score(frequent),
     }
     if model == "distance":
         other = prepare(settings, fit_input, logs, "uninstructed", False, False)
-        scored = replay(
-            as_params(state.best[None, :]), other.scenes, job.fit.substeps, job.fit.stimuli
-        )[0]
-        result.uninstructed = accuracy_summary(scored, other.scenes, other.index, other.split)[
-            "all"
-        ]
+        scored = replay(result.parameter_arrays(), other.scenes, settings.substeps)[0]
+        result.uninstructed = other.score(scored)["all"]
     return result, replay_frame(predictions, job)
+
+
+def _training_rows(job: FitJob, logs: Path, styles: str) -> tuple[np.ndarray, list[dict] | None]:
+    """Rows the layer trains on: Section 4.6's trials by dyad style (the mix, or only
+    serial trials with the same total), or every trial of the training dyads."""
+    per_style = job.settings.negotiation_training
+    if per_style is not None and styles == "serial":
+        per_style = {"serial": sum(per_style.values()), "parallel": 0}
+    chosen = negotiation_training(
+        job.index,
+        job.split,
+        logs,
+        dataclasses.replace(job.settings, negotiation_training=per_style),
+    )
+    if chosen is None:
+        return job.rows("train"), None
+    return trial_rows(job.index, chosen), chosen.to_dict(orient="records")
 
 
 def fit_negotiation_layer(
     settings: Chapter4Settings,
-    condition: str,
+    layer_id: str,
+    replicate: int,
     individual: FitResult,
     fit_input: Path,
     logs: Path,
     checkpoint: Path,
     workers: int,
 ) -> tuple[FitResult, pd.DataFrame]:
-    """The negotiation layer of one dyadic condition on top of its individual model, with
-    the individual model alone ("without") and the nearest-block baseline beside it."""
-    job = prepare(settings, fit_input, logs, condition, condition != "distance", True, workers)
-    without = replay(individual.parameter_arrays(), job.scenes, job.fit.substeps, job.fit.stimuli)[
-        0
-    ]
-    chosen = negotiation_training(job.index, job.split, Path(logs), settings)
-    rows = None if chosen is None else trial_rows(job.index, chosen)
-    name = f"negotiation {condition}"
-    state, predictions = run_ga(job, name, checkpoint, Path(fit_input).stat().st_size, rows)
-    result = _result(f"negotiation_{condition}", job, state)
+    """A negotiation layer on top of its individual model, whose parameters stay as fitted:
+    the layer's seven parameters are fitted on the dyadic training trials. Beside it the
+    individual model alone ("without") and the nearest-block baseline, and how well each
+    agent's partner field predicts the partner's next block."""
+    spec = NEGOTIATION_LAYERS[layer_id]
+    if individual.model != spec.model:
+        raise ValueError(f"layer {layer_id} rides on {spec.model}, not {individual.model}")
+    job = prepare(settings, fit_input, logs, spec.condition, spec.condition != "distance", True)
+    policy = individual.parameter_arrays()
+    rows, trained_on = _training_rows(job, Path(logs), spec.styles)
+    train = layer_inputs(policy, job.scenes.subset(rows), settings.substeps)
+
+    def objective(genes: np.ndarray) -> np.ndarray:
+        return layer_error(as_params(genes, NEGOTIATION_PARAMETERS), train, BUCKETS)
+
+    fit_id = f"negotiation_{layer_id}"
+    optimum, seed = _optimise(
+        job,
+        fit_id,
+        replicate,
+        objective,
+        NEGOTIATION_BOUNDS,
+        NEGOTIATION_PARAMETERS,
+        checkpoint,
+        workers,
+    )
+    result = _result(fit_id, replicate, seed, job, optimum, NEGOTIATION_PARAMETERS)
+    result.start = _start_record(job, fit_id, objective, NEGOTIATION_PARAMETERS)
     result.individual_model = individual.model
-    if chosen is not None:
-        result.training_trials = chosen.to_dict(orient="records")
+    result.policy = dict(individual.parameters)
+    result.training_trials = trained_on
+    everything = layer_inputs(policy, job.scenes, settings.substeps)
+    own, partner = (p[0] for p in replay_layer(result.parameter_arrays(), everything))
+    alone = replay(policy, job.scenes, settings.substeps)[0]
+    seen_by_partner = job.scenes.as_seen_by_partner()
     result.accuracy = {
-        "with": accuracy_summary(predictions, job.scenes, job.index, job.split),
-        "without": accuracy_summary(without, job.scenes, job.index, job.split),
-        "nearest_block": accuracy_summary(
-            nearest_block(job.scenes), job.scenes, job.index, job.split
+        "with": job.score(own),
+        "without": job.score(alone),
+        "nearest_block": job.score(nearest_block(job.scenes)),
+        "partner_with": job.score(partner, seen_by_partner),
+        "partner_without": job.score(
+            replay(policy, seen_by_partner, settings.substeps)[0], seen_by_partner
         ),
     }
-    result.per_dyad = per_group_accuracy(predictions, job.scenes, job.index).round(6).to_dict()
-    return result, replay_frame(predictions, job)
+    result.per_dyad = per_group_accuracy(own, job.scenes, job.index).round(6).to_dict()
+    return result, replay_frame(own, job)
 
 
 def replay_frame(predictions: np.ndarray, job: FitJob) -> pd.DataFrame:

@@ -18,30 +18,7 @@ import pandas as pd
 from dnf_core.colour_policy import demonstrate, select_colours
 from dnf_core.policies import Scenes
 from pipeline.ingest.motion import log_paths, read_motion_logs
-from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
-
-
-@dataclass(frozen=True)
-class Grid:
-    """Cells over the table top: rows along y, columns along x, about cell_m metres each
-    (the counts are rounded so that the cells tile the table exactly)."""
-
-    cell_m: float
-
-    @property
-    def shape(self) -> tuple[int, int]:
-        return (
-            int(round(TABLE_SIZE_M[1] / self.cell_m)),
-            int(round(TABLE_SIZE_M[0] / self.cell_m)),
-        )
-
-    def cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        """(..., 2) fractional (row, column) of table points; cell centres are whole."""
-        rows, cols = self.shape
-        row = (np.asarray(y) / TABLE_SIZE_M[1] + 0.5) * rows - 0.5
-        col = (np.asarray(x) / TABLE_SIZE_M[0] + 0.5) * cols - 0.5
-        return np.stack([row, col], axis=-1)
-
+from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, Grid
 
 COLOUR_INDEX = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
 
@@ -74,7 +51,8 @@ def build_scenes(
     with_partner: bool = False,
 ) -> tuple[Scenes, TrialIndex]:
     """One Scenes row per (group, trial, agent) of labelled samples (column next_block);
-    with_partner adds the other agent's wrist at the same times (dyads, negotiation layer)."""
+    with_partner adds the other agent's wrist and next block at the same times (dyads,
+    negotiation layer)."""
     keys = samples.groupby(["group", "trial", "agent"], sort=False).indices
     n_samples = max(len(v) for v in keys.values())
     n_trials, n_blocks = len(keys), len(BLOCK_IDS)
@@ -82,6 +60,7 @@ def build_scenes(
     present = np.zeros((n_trials, n_samples, n_blocks), dtype=bool)
     wrist = np.zeros((n_trials, n_samples, 2))
     partner = np.zeros((n_trials, n_samples, 2)) if with_partner else None
+    partner_labels = np.zeros((n_trials, n_samples), dtype=np.int64) if with_partner else None
     valid = np.zeros((n_trials, n_samples), dtype=bool)
     labels = np.zeros((n_trials, n_samples), dtype=np.int64)
     layout = {k: g.set_index("block_id") for k, g in blocks.groupby(["group", "trial"])}
@@ -104,12 +83,16 @@ def build_scenes(
             theirs = pd.DataFrame(xy_all[other]).ffill().bfill().fillna(0.0).to_numpy()
             at = [np.interp(t_all[rows], t_all[other], theirs[:, k]) for k in (0, 1)]
             partner[row, :m] = grid.cells(at[0], at[1])
+            # the partner's next block at each of the agent's samples: its label at the
+            # partner's last sample at or before that time
+            last = np.clip(np.searchsorted(t_all[other], t_all[rows], "right") - 1, 0, None)
+            partner_labels[row, :m] = label_all[other][last]
         valid[row, :m] = True
         labels[row, :m] = label_all[rows]
         index.append((group, trial, agent))
     if shortlist:
         present = colour_shortlist(present)
-    scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels, partner)
+    scenes = Scenes(grid.shape, block_cells, present, wrist, valid, labels, partner, partner_labels)
     return scenes, TrialIndex(pd.DataFrame(index, columns=["group", "trial", "agent"]))
 
 

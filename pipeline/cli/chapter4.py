@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from pipeline import registry
-from pipeline.chapter4.result import read_fits
+from pipeline.chapter4.result import FitResult, read_fits
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
 from pipeline.exhibits.chapter4 import chapter4_tables
@@ -25,10 +25,10 @@ def _tables(args: argparse.Namespace) -> None:
     """Tables and their comparisons with the printed numbers (kind data: the motion cohort
     is not calibrated to them)."""
     fits = read_fits(args.fits)
-    negotiation = read_fits(args.negotiation_fits)
+    layers = {k.removeprefix("negotiation_"): v for k, v in read_fits(args.layers).items()}
     participants = read_motion_logs(log_paths(args.dyadic_logs))["participants"]
     reported = read_reported(args.reported)
-    for table_id, built in chapter4_tables(fits, negotiation, participants, reported).items():
+    for table_id, built in chapter4_tables(fits, layers, participants, reported).items():
         write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)
         keys = registry.entry(table_id)["reported"]
         compared = pd.concat([compare(reported, key, built.values) for key in keys])
@@ -50,12 +50,11 @@ def _figures(args: argparse.Namespace) -> None:
     dyadic = prepare(
         settings, Path(args.dyadic_fit_input), Path(args.dyadic_logs), "distance", False, True
     )
-    fits = read_fits([args.distance_fit, args.negotiation_fit])
     figures = model_figures(
         individual,
-        fits["distance"],
+        FitResult.read(args.distance_fit),
         dyadic,
-        fits["negotiation_distance"],
+        FitResult.read(args.negotiation_fit),
         out / "anim_trial_distance.gif",
     )
     for figure_id, (fig, detail) in figures.items():
@@ -64,8 +63,8 @@ def _figures(args: argparse.Namespace) -> None:
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("chapter4-tables", help="Tables 4.1-4.3 and Section 4.9 from the fits")
-    p.add_argument("--fits", nargs="+", required=True, help="individual fit JSON files")
-    p.add_argument("--negotiation-fits", nargs="+", required=True, help="negotiation fit JSONs")
+    p.add_argument("--fits", nargs="+", required=True, help="policy-model fit JSONs (replicates)")
+    p.add_argument("--layers", nargs="+", required=True, help="negotiation-layer fit JSONs")
     p.add_argument("--dyadic-logs", required=True, help="dyadic log directory (participants)")
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--data-label", required=True, help="data source named in the captions")

@@ -1,26 +1,35 @@
 """Tables 4.1-4.3 and the Section 4.9 correlations from the fit results.
 
-Table 4.1 puts the thesis's printed accuracies beside ours and two baselines scored on
-the same participants; Tables 4.2 and 4.3 have no body in the thesis text, so there is
-nothing to set beside them but the text's own remarks (the 26% gain for Colour); the
-Section 4.9 correlations stand beside the printed ones. The printed numbers are read from
-data/reported/thesis_numbers.csv (tables 4.1, 4.9, text_4.11), the ledger's one source;
-each table's values are keyed like those rows so the ledger can set them side by side.
+Each fit has seeded replicates (`pipeline.chapter4.optimise.fit_seed`): a cell shows the
+mean over replicates, the SD over participants the thesis prints (averaged over
+replicates), and the SD over the replicates' means (the optimiser's spread). Beside each
+model's accuracy stands its gain over the nearest-block baseline on the same samples, and
+the thesis's printed numbers where it prints them (read from data/reported/thesis_numbers.csv,
+the ledger's one source; each table's values are keyed like those rows).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
+import numpy as np
 import pandas as pd
 from scipy import stats
 
+from dnf_core.negotiation import NEGOTIATION_PARAMETERS
 from dnf_core.policies import PARAMETERS
 from pipeline.chapter4.result import FitResult
-from pipeline.constants import NEGOTIATION_MODELS
+from pipeline.constants import NEGOTIATION_LAYERS
 from pipeline.exhibits.table import BuiltTable, long_values
 
+Fits = Mapping[str, Sequence[FitResult]]
 MODEL_LABELS = {"distance": "Distance", "colour_distance": "Colour and Distance"}
+LAYER_LABELS = {
+    "distance": "Distance",
+    "colour": "Colour",
+    "colour_distance": "Colour and Distance",
+    "colour_distance_serial": "Colour and Distance, serial trials",
+}
 ROWS = {
     "model": "DNF model",
     "nearest_block": "Baseline: block nearest the wrist",
@@ -37,79 +46,143 @@ def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> str:
     return hit["printed"].iloc[0] if len(hit) else "-"
 
 
-def table_4_1(fits: Mapping[str, FitResult], reported: pd.DataFrame) -> BuiltTable:
-    """Rows: (source, set); per model, accuracy mean and SD over participants."""
+def _over_replicates(fits: Sequence[FitResult], source: str, part: str) -> dict:
+    """Mean accuracy over the replicates, the participants' SD (mean over replicates) and
+    the SD of the replicates' means."""
+    cells = [f.accuracy[source][part] for f in fits]
+    means = np.array([c["mean"] for c in cells])
+    sds = [c["sd"] for c in cells if c["sd"] is not None]
+    return {
+        "mean": float(means.mean()),
+        "sd": float(np.mean(sds)) if sds else None,
+        "seed_sd": float(means.std(ddof=1)) if len(means) > 1 else None,
+        "n": cells[0]["n"],
+    }
+
+
+def _sd(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}"
+
+
+def _fitted_with(fits: Fits) -> str:
+    replicates = next(iter(fits.values()))
+    first = replicates[0]
+    settings = ", ".join(f"{k} {v}" for k, v in first.optimiser.items())
+    runs = "; ".join(
+        f"{name}: " + ", ".join(f"{f.generations} gen / {f.evaluations} eval" for f in reps)
+        for name, reps in fits.items()
+    )
+    started = (
+        f" Started from the parameters pinned in {first.start['source']} ({first.start['note']})."
+        if first.start
+        else ""
+    )
+    return (
+        f"Fitted with the '{first.profile}' profile ({settings}), "
+        f"{len(replicates)} seeded replicate(s) per fit; {runs}." + started
+    )
+
+
+def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
+    """Rows: (scorer, set); per model: accuracy, SD over participants, SD over seeds, and
+    the gain over the nearest-block baseline."""
     rows, values = [], []
     models = [m for m in MODEL_LABELS if m in fits]
     for part, part_label in SETS.items():
         thesis = {"Scored by": "Thesis (Table 4.1)", "Set": part_label}
         for m in models:
+            label = MODEL_LABELS[m]
             thesis |= {
-                MODEL_LABELS[m]: _printed(reported, "4.1", f"model/{part}", m),
-                f"{MODEL_LABELS[m]} STD": _printed(reported, "4.1", f"model/{part}", f"{m}/sd"),
+                label: _printed(reported, "4.1", f"model/{part}", m),
+                f"{label} STD": _printed(reported, "4.1", f"model/{part}", f"{m}/sd"),
+                f"{label} seed SD": "-",
+                f"{label} gain over nearest": "-",
             }
         rows.append(thesis)
-        for source, label in ROWS.items():
-            row = {"Scored by": label, "Set": part_label}
+        for source, scorer in ROWS.items():
+            row = {"Scored by": scorer, "Set": part_label}
             for m in models:
-                acc = fits[m].accuracy[source][part]
-                sd = "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
-                row |= {MODEL_LABELS[m]: f"{acc['mean']:.2f}%", f"{MODEL_LABELS[m]} STD": sd}
+                label = MODEL_LABELS[m]
+                acc = _over_replicates(fits[m], source, part)
+                nearest = _over_replicates(fits[m], "nearest_block", part)
+                gain = acc["mean"] - nearest["mean"]
+                row |= {
+                    label: f"{acc['mean']:.2f}%",
+                    f"{label} STD": _sd(acc["sd"]),
+                    f"{label} seed SD": _sd(acc["seed_sd"]),
+                    f"{label} gain over nearest": f"{gain:+.2f}" if source == "model" else "-",
+                }
                 values.append((f"{source}/{part}", m, acc["mean"]))
                 if acc["sd"] is not None:
                     values.append((f"{source}/{part}", f"{m}/sd", acc["sd"]))
+                if source == "model":
+                    values.append((f"gain_over_nearest/{part}", m, gain))
             rows.append(row)
-    first = fits[models[0]]
     notes = (
-        f"Fitted with the '{first.profile}' GA profile (population {first.ga['population']}, "
-        f"at most {first.ga['max_generations']} generations, stall limit "
-        f"{first.ga['stall_generations']}); generations run: "
-        + ", ".join(f"{MODEL_LABELS[m]} {fits[m].generations}" for m in models)
-        + ".",
+        _fitted_with({m: fits[m] for m in models}),
         "Participants per set: "
         + ", ".join(
-            f"{MODEL_LABELS[m]} {fits[m].accuracy['model']['train']['n']} train / "
-            f"{fits[m].accuracy['model']['test']['n']} test"
+            f"{MODEL_LABELS[m]} {fits[m][0].accuracy['model']['train']['n']} train / "
+            f"{fits[m][0].accuracy['model']['test']['n']} test"
             for m in models
         )
-        + ". Colour and Distance is the policy integrator fed the colour policy's shortlist.",
+        + ". Colour and Distance is the policy integrator fed the colour policy's shortlist. "
+        "STD: over participants (the thesis's); seed SD: over the replicates' means. Gain: "
+        "percentage points over the block nearest the wrist on the same samples. The accuracy "
+        "a model can reach is set by the data: on the synthetic cohort, by the simulator's "
+        "adherence to the instructed rule (config synthetic.motion.adherence).",
     )
-    if "distance" in fits and fits["distance"].uninstructed:
-        acc = fits["distance"].uninstructed
+    if "distance" in fits and fits["distance"][0].uninstructed:
+        scores = [f.uninstructed for f in fits["distance"]]
+        mean = float(np.mean([s["mean"] for s in scores]))
+        sd = float(np.mean([s["sd"] for s in scores]))
         printed = _printed(reported, "text_4.11", "uninstructed/all", "distance")
         notes += (
-            f"Uninstructed condition scored with the Distance model (all {acc['n']} participants, "
-            f"no training): {acc['mean']:.2f}% (SD {acc['sd']:.2f}); the thesis reports "
-            f"{printed}.",
+            f"Uninstructed condition scored with the Distance model (all {scores[0]['n']} "
+            f"participants, no training): {mean:.2f}% (SD {sd:.2f}); "
+            f"the thesis reports {printed}.",
         )
-        values.append(("uninstructed/all", "distance", acc["mean"]))
-    return BuiltTable(
-        pd.DataFrame(rows), long_values(values), notes
-    )
+        values.append(("uninstructed/all", "distance", mean))
+    return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
-def table_4_2(fits: Mapping[str, FitResult]) -> BuiltTable:
-    """One row per model: the nine fitted parameters (widths in field cells, tau in steps)."""
-    labels = {**MODEL_LABELS} | {
-        f"negotiation_{c}": f"Negotiation layer, {label}" for c, label in CONDITION_LABELS.items()
-    }
+def _parameter_cell(fits: Sequence[FitResult], name: str) -> str:
+    if name not in fits[0].parameters:
+        return "-"
+    values = np.array([f.parameters[name] for f in fits])
+    if len(values) == 1:
+        return f"{values[0]:.3f}"
+    return f"{values.mean():.3f} ({values.std(ddof=1):.3f})"
+
+
+def table_4_2(fits: Fits, layers: Fits) -> BuiltTable:
+    """Rows 1-2: the policy models' nine parameters; rows 3-6: the negotiation layers' seven
+    (its fields ride on the policies, which keep theirs: no h or s_w of its own). Mean
+    (SD over the seeded replicates)."""
     rows = [
-        {"Model": label, **{p: f"{fits[m].parameters[p]:.3f}" for p in PARAMETERS}}
-        for m, label in labels.items()
+        {"Model": label, "Fitted to": "individual experiment"}
+        | {p: _parameter_cell(fits[m], p) for p in PARAMETERS}
+        for m, label in MODEL_LABELS.items()
         if m in fits
     ]
-    return BuiltTable(pd.DataFrame(rows), long_values())
-
-
-CONDITION_LABELS = {
-    "distance": "Distance",
-    "colour": "Colour",
-    "colour_distance": "Colour and Distance",
-}
-
-
-def _cell(acc: dict) -> tuple[str, str]:
-    return f"{acc['mean']:.2f}%", "-" if acc["sd"] is None else f"{acc['sd']:.2f}"
+    rows += [
+        {"Model": f"Negotiation layer, {label}", "Fitted to": "dyadic experiment"}
+        | {p: _parameter_cell(layers[k], p) for p in PARAMETERS}
+        for k, label in LAYER_LABELS.items()
+        if k in layers
+    ]
+    n = len(next(iter(fits.values())))
+    notes = (
+        "Widths (s_e, s_i, s_w) in field cells, tau in field steps. Cells: mean (SD) over "
+        f"{n} seeded replicate(s) of each fit.",
+        "The negotiation layer's parameters: its two fields' time scale and slope (tau, beta) "
+        "and the coupling kernel of Eq 4.2 between them (c_e, s_e, c_i, s_i; c_gi of either "
+        f"sign): {', '.join(NEGOTIATION_PARAMETERS)}. Its own and partner fields ride on the "
+        "policy model of rows 1-2, which keeps its fitted parameters (Section 4.11: reused "
+        "without further training). The last row is trained on turn-taking (serial) trials "
+        "only, as the thesis's Table 4.2 does.",
+    )
+    return BuiltTable(pd.DataFrame(rows), long_values(), notes)
 
 
 def _styles(trials: list[dict]) -> str:
@@ -117,50 +190,62 @@ def _styles(trials: list[dict]) -> str:
     return ", ".join(f"{n} {style}" for style, n in counts.items())
 
 
-def table_4_3(negotiation: Mapping[str, FitResult], reported: pd.DataFrame) -> BuiltTable:
-    """Rows: with the layer (train, test), without it (all dyads), the nearest-block baseline;
-    a column pair per dyadic condition. The thesis's body is not in its text."""
-    conditions = [c for c in NEGOTIATION_MODELS if f"negotiation_{c}" in negotiation]
+def _gain(fits: Sequence[FitResult]) -> tuple[float, float | None]:
+    """The layer's gain (test set with it minus all data without it), mean and seed SD."""
+    gains = np.array(
+        [f.accuracy["with"]["test"]["mean"] - f.accuracy["without"]["all"]["mean"] for f in fits]
+    )
+    return float(gains.mean()), (float(gains.std(ddof=1)) if len(gains) > 1 else None)
+
+
+def table_4_3(layers: Fits, reported: pd.DataFrame) -> BuiltTable:
+    """Rows: with the layer (train, test), without it (all dyads), the nearest-block
+    baseline, and the partner field's prediction of the partner's next block with and
+    without the layer; a column group per layer. The thesis's body is not in its text."""
+    ids = [k for k in LAYER_LABELS if k in layers]
     layout = (
         ("With Negotiation Layer", "Training set", "with", "train"),
         ("With Negotiation Layer", "Test set", "with", "test"),
         ("Without Negotiation Layer", "All data", "without", "all"),
         ("Baseline: block nearest the wrist", "All data", "nearest_block", "all"),
+        ("Partner field, with the layer", "Test set", "partner_with", "test"),
+        ("Partner field, without it", "All data", "partner_without", "all"),
     )
     rows, values = [], []
     for system, part_label, source, part in layout:
         row = {"System": system, "Set": part_label}
-        for c in conditions:
-            acc = negotiation[f"negotiation_{c}"].accuracy[source][part]
-            mean, sd = _cell(acc)
-            row |= {CONDITION_LABELS[c]: mean, f"{CONDITION_LABELS[c]} STD": sd}
-            values.append((f"{source}/{part}", c, acc["mean"]))
+        for k in ids:
+            acc = _over_replicates(layers[k], source, part)
+            label = LAYER_LABELS[k]
+            row |= {
+                label: f"{acc['mean']:.2f}%",
+                f"{label} STD": _sd(acc["sd"]),
+                f"{label} seed SD": _sd(acc["seed_sd"]),
+            }
+            values.append((f"{source}/{part}", k, acc["mean"]))
         rows.append(row)
-    gain = {
-        c: negotiation[f"negotiation_{c}"].accuracy["with"]["test"]["mean"]
-        - negotiation[f"negotiation_{c}"].accuracy["without"]["all"]["mean"]
-        for c in conditions
-    }
-    values += [(f"gain/{c}", "points", g) for c, g in gain.items()]
+    gains = {k: _gain(layers[k]) for k in ids}
+    values += [(f"gain/{k}", "points", g) for k, (g, _) in gains.items()]
     printed = _printed(reported, "text_4.11", "gain/colour", "points")
     notes = (
-        "Gain of the layer (test set with it minus all data without it), percentage points: "
-        + ", ".join(f"{CONDITION_LABELS[c]} {g:+.2f}" for c, g in gain.items())
+        "Gain of the layer (test set with it minus all data without it), percentage points, "
+        "mean (SD over seeds): "
+        + ", ".join(f"{LAYER_LABELS[k]} {g:+.2f} ({_sd(sd)})" for k, (g, sd) in gains.items())
         + f". The thesis reports its largest gain, {printed}, for the Colour condition.",
         "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
-        "for the colour conditions) applied to each agent, no training on dyadic data.",
+        "for the colour conditions) applied to each agent, no training on dyadic data; with "
+        "it, the same models under the negotiation layer of Table 4.2. Partner field: each "
+        "agent's internal simulation of the partner, scored against the partner's next block.",
     )
-    trained = {c: negotiation[f"negotiation_{c}"].training_trials for c in conditions}
+    trained = {k: layers[k][0].training_trials for k in ids}
     if any(trained.values()):
         notes += (
             "The layer trained on a few trials of the training dyads (Section 4.6), by the "
             "dyad's style measured from the wrists: "
-            + "; ".join(f"{CONDITION_LABELS[c]} {_styles(t)}" for c, t in trained.items() if t)
-            + ". 'Training set' scores every trial of those dyads.",
+            + "; ".join(f"{LAYER_LABELS[k]} {_styles(t)}" for k, t in trained.items() if t)
+            + ". 'Training set' scores every trial of the training dyads.",
         )
-    return BuiltTable(
-        pd.DataFrame(rows), long_values(values), notes
-    )
+    return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
 def dyad_differences(participants: pd.DataFrame) -> pd.DataFrame:
@@ -184,10 +269,13 @@ def dyad_differences(participants: pd.DataFrame) -> pd.DataFrame:
 
 
 def demographics_correlations(
-    negotiation: Mapping[str, FitResult], participants: pd.DataFrame, reported: pd.DataFrame
+    layers: Fits, participants: pd.DataFrame, reported: pd.DataFrame
 ) -> BuiltTable:
-    """Pearson (point-biserial) correlation of dyad accuracy with each difference (Section 4.9)."""
-    accuracy = pd.Series({g: a for fit in negotiation.values() for g, a in fit.per_dyad.items()})
+    """Pearson (point-biserial) correlation of dyad accuracy with each difference (Section
+    4.9): each dyad's accuracy with its condition's layer (trained on the mixed styles),
+    averaged over the replicates."""
+    mixed = [k for k in layers if NEGOTIATION_LAYERS[k].styles == "mixed"]
+    accuracy = pd.concat([pd.DataFrame([f.per_dyad for f in layers[k]]).mean() for k in mixed])
     differences = dyad_differences(participants).loc[accuracy.index]
     rows, values = [], []
     for measure, flags in differences.items():
@@ -206,24 +294,19 @@ def demographics_correlations(
         )
         values.append((measure, "r", r))
     notes = (
-        f"{len(accuracy)} dyads of the {len(negotiation)} conditions with a negotiation layer, "
+        f"{len(accuracy)} dyads of the {len(mixed)} conditions with a negotiation layer, "
         "all of their trials (train and test).",
     )
-    return BuiltTable(
-        pd.DataFrame(rows), long_values(values), notes
-    )
+    return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
 def chapter4_tables(
-    fits: Mapping[str, FitResult],
-    negotiation: Mapping[str, FitResult],
-    participants: pd.DataFrame,
-    reported: pd.DataFrame,
+    fits: Fits, layers: Fits, participants: pd.DataFrame, reported: pd.DataFrame
 ) -> dict[str, BuiltTable]:
-    """Every Chapter 4 table by registry id, from the individual and negotiation fits."""
+    """Every Chapter 4 table by registry id, from the individual fits and the layers."""
     return {
         "table_4_1": table_4_1(fits, reported),
-        "table_4_2": table_4_2({**fits, **negotiation}),
-        "table_4_3": table_4_3(negotiation, reported),
-        "table_4_9_correlations": demographics_correlations(negotiation, participants, reported),
+        "table_4_2": table_4_2(fits, layers),
+        "table_4_3": table_4_3(layers, reported),
+        "table_4_9_correlations": demographics_correlations(layers, participants, reported),
     }

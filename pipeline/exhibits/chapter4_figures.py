@@ -18,6 +18,7 @@ from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
 
 from dnf_core.elements import MixtureKernel  # noqa: E402
+from dnf_core.negotiation import layer_inputs, record_layer, replay_layer  # noqa: E402
 from dnf_core.policies import Scenes, record_activation, replay  # noqa: E402
 from pipeline.chapter4.moments import (  # noqa: E402
     first_test_rows,
@@ -114,18 +115,18 @@ def _torso(wrist_xy: np.ndarray, side: float) -> np.ndarray:
 
 
 def snapshots(
-    params,
+    record,
     scenes: Scenes,
     panels: list[tuple[int, int, float]],
     predictions: np.ndarray,
-    negotiation: bool = False,
 ) -> plt.Figure:
-    """One panel per (trial row, sample, torso side): the own field after that sample.
+    """One panel per (trial row, sample, torso side): the field after that sample, where
+    record(samples) gives the field's activation after each sample (samples, T, *shape).
 
     The torso side is -1 for an agent sitting at y < 0 (p1), +1 for y > 0 (p2).
     """
     samples = sorted({sample for _, sample, _ in panels})
-    frames = record_activation(params, scenes, samples, negotiation=negotiation)["u"]
+    frames = record(samples)
     blocks = _to_table(scenes, scenes.blocks)
     wrists = _to_table(scenes, scenes.wrist)
     fig, axes = plt.subplots(
@@ -150,7 +151,7 @@ def snapshots(
 def animate_trial(params, scenes: Scenes, trial: int, predictions: np.ndarray, path, fps: int = 6):
     """A GIF of the field over one trial, one frame per sample (6.7 Hz after downsampling)."""
     n = int(scenes.valid[trial].sum())
-    frames = record_activation(params, scenes.subset(np.array([trial])), list(range(n)))["u"][:, 0]
+    frames = record_activation(params, scenes.subset(np.array([trial])), list(range(n)))[:, 0]
     blocks = _to_table(scenes, scenes.blocks)
     wrists = _to_table(scenes, scenes.wrist)
     fig, ax = plt.subplots(figsize=(6.0, 4.8), layout="constrained")
@@ -186,7 +187,12 @@ def model_figures(
     where = f"Participant {group}, character {trial} (a test participant)"
     out = {
         figure_id: (
-            snapshots(params, individual.scenes, [(row, sample, -1.0)], predictions),
+            snapshots(
+                lambda samples: record_activation(params, individual.scenes, samples),
+                individual.scenes,
+                [(row, sample, -1.0)],
+                predictions,
+            ),
             f"{where}, {text}.",
         )
         for figure_id, sample, text in (
@@ -196,16 +202,16 @@ def model_figures(
     }
     animate_trial(params, individual.scenes, row, predictions, gif_path)
 
-    params = negotiation.parameter_arrays()
-    predictions = replay(params, dyadic.scenes, negotiation=True)[0]
     pair, sample = joint_moment(dyadic.scenes, first_test_rows(dyadic.index.frame, dyadic.split))
-    panels = [
-        (int(r), sample, -1.0 if a == "p1" else 1.0)
-        for r, a in zip(pair["row"], pair["agent"], strict=True)
-    ]
+    rows = pair["row"].to_numpy()
+    scenes = dyadic.scenes.subset(rows)
+    inputs = layer_inputs(negotiation.policy_arrays(), scenes)
+    layer = negotiation.parameter_arrays()
+    own, _ = replay_layer(layer, inputs)
+    panels = [(k, sample, -1.0 if a == "p1" else 1.0) for k, a in enumerate(pair["agent"])]
     group, trial = pair.iloc[0][["group", "trial"]]
     out["fig_4_5"] = (
-        snapshots(params, dyadic.scenes, panels, predictions, negotiation=True),
+        snapshots(lambda samples: record_layer(layer, inputs, samples), scenes, panels, own[0]),
         f"Dyad {group}, character {trial}, at the moment both wrists move fastest together.",
     )
     return out

@@ -77,9 +77,7 @@ def cohort_summary(logs: dict[str, dict[str, pd.DataFrame]]) -> BuiltTable:
         f"{100 * PARALLEL_SHARE:.0f}% of the moving time. Conflicts seen in the kinematics are a "
         "lower bound: a partner who yields within a reaction time barely moves toward the block.",
     )
-    return BuiltTable(
-        pd.DataFrame(rows), long_values(values), notes
-    )
+    return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
 def _spread(values: pd.Series, decimals: int) -> str:

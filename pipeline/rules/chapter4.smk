@@ -1,8 +1,11 @@
 # Chapter 4: fit the policy models to the individual experiment's logs and the negotiation
-# layer to the dyadic one, then Tables 4.1-4.3, Section 4.9 and the figures.
+# layers (on top of them) to the dyadic one, each in seeded replicates; then Tables 4.1-4.3,
+# Section 4.9 and the figures.
 wildcard_constraints:
     model="|".join(INDIVIDUAL_MODELS),
-    dyadic_condition="|".join(NEGOTIATION_MODELS),
+    layer="|".join(NEGOTIATION_LAYERS),
+    replicate=r"\d+",
+    set=r"\d+",
 
 
 rule fit_policy:
@@ -10,24 +13,25 @@ rule fit_policy:
         fit_input="results/motion/individual/fit_input.parquet",
         logs=motion_logs("individual"),
     output:
-        fit="results/chapter4/{model}/fit.json",
-        replay="results/chapter4/{model}/replay.parquet",
+        fit="results/chapter4/{model}/r{replicate}/fit.json",
+        replay="results/chapter4/{model}/r{replicate}/replay.parquet",
     params:
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
-        checkpoint=lambda wildcards: f"results/chapter4/{wildcards.model}/checkpoint.pkl",
+        checkpoint=lambda wildcards: f"results/chapter4/{wildcards.model}/r{wildcards.replicate}/checkpoint.pkl",
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        start=lambda wildcards: start_of(wildcards.model),
         code=code("fit"),
     threads: 2
     conda:
         ENV
     log:
-        "logs/fit_policy_{model}.log",
+        "logs/fit_policy_{model}_r{replicate}.log",
     shell:
-        STEP + " fit-policy --model {wildcards.model} --fit-input {input.fit_input}"
-        " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
-        " --workers {threads} --checkpoint {params.checkpoint}"
-        " --out {output.fit} --replay {output.replay} " + LOGGED
+        STEP + " fit-policy --model {wildcards.model} --replicate {wildcards.replicate}"
+        " --fit-input {input.fit_input} --logs {params.logs} --seed {params.seed}"
+        " --settings {params.settings:q} {params.start} --workers {threads}"
+        " --checkpoint {params.checkpoint} --out {output.fit} --replay {output.replay} " + LOGGED
 
 
 rule fit_negotiation:
@@ -35,38 +39,38 @@ rule fit_negotiation:
         fit_input="results/motion/dyadic/fit_input.parquet",
         logs=motion_logs("dyadic"),
         individual=lambda wildcards: (
-            f"results/chapter4/{NEGOTIATION_MODELS[wildcards.dyadic_condition]}/fit.json"
+            f"results/chapter4/{NEGOTIATION_LAYERS[wildcards.layer].model}"
+            f"/r{wildcards.replicate}/fit.json"
         ),
     output:
-        fit="results/chapter4/negotiation_{dyadic_condition}/fit.json",
-        replay="results/chapter4/negotiation_{dyadic_condition}/replay.parquet",
+        fit="results/chapter4/negotiation_{layer}/r{replicate}/fit.json",
+        replay="results/chapter4/negotiation_{layer}/r{replicate}/replay.parquet",
     params:
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
         checkpoint=lambda wildcards: (
-            f"results/chapter4/negotiation_{wildcards.dyadic_condition}/checkpoint.pkl"
+            f"results/chapter4/negotiation_{wildcards.layer}/r{wildcards.replicate}/checkpoint.pkl"
         ),
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        start=lambda wildcards: start_of(f"negotiation_{wildcards.layer}"),
         code=code("fit"),
     threads: 2
     conda:
         ENV
     log:
-        "logs/fit_negotiation_{dyadic_condition}.log",
+        "logs/fit_negotiation_{layer}_r{replicate}.log",
     shell:
-        STEP + " fit-negotiation --condition {wildcards.dyadic_condition}"
+        STEP + " fit-negotiation --layer {wildcards.layer} --replicate {wildcards.replicate}"
         " --individual-fit {input.individual} --fit-input {input.fit_input}"
         " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
-        " --workers {threads} --checkpoint {params.checkpoint}"
+        " {params.start} --workers {threads} --checkpoint {params.checkpoint}"
         " --out {output.fit} --replay {output.replay} " + LOGGED
 
 
 rule chapter4_tables:
     input:
-        fits=expand("results/chapter4/{model}/fit.json", model=INDIVIDUAL_MODELS),
-        negotiation=expand(
-            "results/chapter4/negotiation_{condition}/fit.json", condition=NEGOTIATION_MODELS
-        ),
+        fits=fits_of(INDIVIDUAL_MODELS),
+        layers=fits_of([f"negotiation_{k}" for k in NEGOTIATION_LAYERS]),
         dyadic=motion_logs("dyadic"),
         reported=config["reported"],
     output:
@@ -80,7 +84,7 @@ rule chapter4_tables:
     log:
         "logs/chapter4_tables.log",
     shell:
-        STEP + " chapter4-tables --fits {input.fits} --negotiation-fits {input.negotiation}"
+        STEP + " chapter4-tables --fits {input.fits} --layers {input.layers}"
         " --dyadic-logs {params.dyadic} --reported {input.reported}"
         " --data-label {params.label:q} --tables-dir reports/tables"
         " --comparisons-dir reports/comparison " + LOGGED
@@ -92,8 +96,8 @@ rule chapter4_figures:
         individual_logs=motion_logs("individual"),
         dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
         dyadic_logs=motion_logs("dyadic"),
-        distance="results/chapter4/distance/fit.json",
-        negotiation="results/chapter4/negotiation_distance/fit.json",
+        distance="results/chapter4/distance/r1/fit.json",
+        negotiation="results/chapter4/negotiation_distance/r1/fit.json",
     output:
         outputs_of(registry.of_rule("chapter4_figures")),
     params:
@@ -114,3 +118,39 @@ rule chapter4_figures:
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures " + LOGGED
+
+
+# Parameter recovery: people who decide with a Distance DNF of known parameters, fitted.
+rule recover:
+    output:
+        "results/chapter4/recovery/set{set}.json",
+    params:
+        seed=SEED,
+        settings=json.dumps(RECOVERY_SETTINGS, sort_keys=True),
+        checkpoint=lambda wildcards: f"results/chapter4/recovery/set{wildcards.set}.checkpoint.pkl",
+        code=code("recovery"),
+    threads: 2
+    conda:
+        ENV
+    log:
+        "logs/recover_set{set}.log",
+    shell:
+        STEP + " recover --set {wildcards.set} --seed {params.seed} --settings {params.settings:q}"
+        " --workers {threads} --checkpoint {params.checkpoint} --out {output} " + LOGGED
+
+
+rule recovery_exhibits:
+    input:
+        expand("results/chapter4/recovery/set{set}.json", set=RECOVERY_SETS),
+    output:
+        outputs_of(registry.of_rule("recovery_exhibits")),
+    params:
+        label=f"synthetic recovery cohorts, seed {SEED}",
+        code=code("recovery"),
+    conda:
+        ENV
+    log:
+        "logs/recovery_exhibits.log",
+    shell:
+        STEP + " recovery-exhibits --records {input} --data-label {params.label:q}"
+        " --tables-dir reports/tables --figures-dir reports/figures " + LOGGED

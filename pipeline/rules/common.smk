@@ -2,6 +2,7 @@
 # outputs name their data source, and what each rule's code is (see pipeline/codebase.py).
 import json
 import os
+import shlex
 import sys
 from pathlib import Path
 
@@ -9,7 +10,7 @@ import yaml
 
 from pipeline import registry
 from pipeline.codebase import fingerprint
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_MODELS
+from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
 from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS
 from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
@@ -18,6 +19,10 @@ from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
 # --use-conda), not an absolute path: a moved checkout or another environment keeps the
 # rules' parameters, so nothing reruns for it.
 os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
+# Step loops run with one BLAS thread (a multi-threaded BLAS on the fields' small products
+# is many times slower on shared cores); parallelism comes from jobs and shards.
+for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_variable] = "1"  # also keeps the bytes of the outputs independent of the host
 ENV = "../envs/pipeline.yaml"
 PROJECT = Path(workflow.basedir)
 STEP = "python -m pipeline"
@@ -100,18 +105,45 @@ def motion_logs(experiment):
 ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
 FIT_INPUTS = [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
 
-# Chapter 4 fits: the config values a fit uses (the chosen GA profile resolved).
+# Chapter 4 fits: the config values a fit uses (the chosen profile resolved), its seeded
+# replicates, and the pinned starting parameters per fit (with their provenance), if any.
 _CHAPTER4 = config["chapter4"]
 CHAPTER4_SETTINGS = {
     "profile": _CHAPTER4["profile"],
-    "ga": _CHAPTER4["profiles"][_CHAPTER4["profile"]],
+    "optimiser": _CHAPTER4["profiles"][_CHAPTER4["profile"]],
     "grid_cell_m": _CHAPTER4["grid_cell_m"],
     "train_share": _CHAPTER4["train_share"],
     "substeps": _CHAPTER4["substeps"],
     "negotiation_training": _CHAPTER4["negotiation_training"],
 }
-FITS = [
-    f"results/chapter4/{m}/{f}"
-    for m in [*INDIVIDUAL_MODELS, *(f"negotiation_{c}" for c in NEGOTIATION_MODELS)]
-    for f in ("fit.json", "replay.parquet")
-]
+REPLICATES = list(range(1, _CHAPTER4["replicates"] + 1))
+START_FILE = _CHAPTER4["start"]
+STARTS = yaml.safe_load(Path(START_FILE).read_text())["fits"] if START_FILE else {}
+
+
+def start_of(fit_id):
+    """The --start argument of a fit: its pinned parameters and their provenance."""
+    if fit_id not in STARTS:
+        return ""
+    return "--start " + shlex.quote(json.dumps({"source": START_FILE, **STARTS[fit_id]}))
+
+
+def fits_of(fit_ids, name="fit.json"):
+    return [f"results/chapter4/{f}/r{k}/{name}" for f in fit_ids for k in REPLICATES]
+
+
+FITS = fits_of([*INDIVIDUAL_MODELS, *(f"negotiation_{k}" for k in NEGOTIATION_LAYERS)])
+FITS += fits_of(
+    [*INDIVIDUAL_MODELS, *(f"negotiation_{k}" for k in NEGOTIATION_LAYERS)], "replay.parquet"
+)
+
+# Parameter recovery (config chapter4.recovery, with the fits' grid and split).
+_RECOVERY = _CHAPTER4["recovery"]
+RECOVERY_SETS = list(range(1, _RECOVERY["sets"] + 1))
+RECOVERY_SETTINGS = {
+    **{k: v for k, v in _RECOVERY.items() if k != "profile"},
+    "optimiser": _RECOVERY["profile"],
+    "grid_cell_m": _CHAPTER4["grid_cell_m"],
+    "train_share": _CHAPTER4["train_share"],
+    "downsample": config["motion"]["downsample"],
+}

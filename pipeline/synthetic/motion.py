@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.constants import DEMOGRAPHICS, DYAD_GENDER_MIX
+from pipeline.synthetic.field_decider import FieldDecider, FieldDeciderSettings
 from pipeline.task_geometry import (
     AGENTS,
     BLOCK_HEIGHT_M,
@@ -60,10 +61,14 @@ class MotionSettings:
     dyads_per_condition: int = 12
     rate_hz: float = 100.0
     # Mean adherence to the instructed distance rule (Beta across participants); the colour
-    # condition has no distance rule, the uninstructed one a habit of reaching for the nearest.
+    # condition has no distance rule, the uninstructed one a habit of reaching for the nearest,
+    # at least as strong as the instructed rule (the thesis scores the Distance model higher on
+    # uninstructed data than on its own test set, 87.78 vs 84.69 %: Sections 4.3, 4.8).
     adherence: dict = field(
-        default_factory=lambda: {"distance": 0.9, "colour_distance": 0.9, "uninstructed": 0.85}
+        default_factory=lambda: {"distance": 0.9, "colour_distance": 0.9, "uninstructed": 0.92}
     )
+    # Shift of a dyad's mean adherence by its style (an assumption: none by default).
+    style_adherence: dict = field(default_factory=lambda: {"serial": 0.0, "parallel": 0.0})
     adherence_concentration: float = 40.0
     # Share of dyads acting in parallel; the thesis finds mostly turn-taking under Colour.
     parallel_share: dict = field(
@@ -191,11 +196,14 @@ def _choose(
 class _Trial:
     """Picks and submovements of one character, for one or two hands."""
 
-    def __init__(self, condition, character, scene, hands, adherence, rng, s):
+    def __init__(self, condition, character, scene, hands, adherence, rng, s, decider=None):
         self.condition, self.scene, self.hands = condition, scene, hands
         self.adherence, self.rng, self.s = adherence, rng, s
         self.segments = list(placement_order(character))
         self.picks: list[dict] = []
+        self.decider = decider  # a FieldDecider: the person decides with a known DNF
+        if decider is not None:
+            decider.start_trial(scene.xy)
 
     def latency(self) -> float:
         return float(self.rng.gamma(6.0, self.s.latency_s / 6.0))
@@ -214,6 +222,8 @@ class _Trial:
         """Carry a grasped block to the next free segment; return when the hand is free."""
         hand = self.hands[agent]
         self.scene.remaining.remove(block)
+        if self.decider is not None:
+            self.decider.grasped(block, t_grasp)
         segment = self.segments.pop(0)
         t_place = hand.move_to(
             t_grasp + self.s.grasp_dwell_s, segment_xy(segment), BLOCK_HEIGHT_M, self.s.lift_m
@@ -239,10 +249,13 @@ class _Trial:
         when the hand is free again."""
         t += self.latency()
         available = list(self.scene.remaining)
-        hand = self.hands[agent].xy(t)
-        block = _choose(
-            self.condition, self.scene, available, hand, self.adherence[agent], self.rng
-        )
+        if self.decider is not None:
+            block, t = self.decider.choose(t, available, self.hands[agent].xy)
+        else:
+            hand = self.hands[agent].xy(t)
+            block = _choose(
+                self.condition, self.scene, available, hand, self.adherence[agent], self.rng
+            )
         return self.grasp_and_place(agent, block, self.reach(agent, t, block, available))
 
     def run_alone(self, agent: str = "p1") -> int:
@@ -424,11 +437,24 @@ def simulate_group(
     participants: pd.DataFrame,
     seed: np.random.SeedSequence,
     s: MotionSettings,
+    decider: FieldDeciderSettings | None = None,
 ) -> tuple[list[pd.DataFrame], list[dict], list[dict], list[dict]]:
-    """All eight characters of one participant or dyad: samples, blocks, picks, trial info."""
+    """All eight characters of one participant or dyad: samples, blocks, picks, trial info.
+    With a decider (individuals only) the person decides with its field, not by the rule."""
+    if decider is not None and experiment != "individual":
+        raise ValueError("a field decider drives individuals only")
+    seed, field_seed = seed.spawn(2) if decider is not None else (seed, None)
     rng = np.random.default_rng(seed)
+    person = None if decider is None else FieldDecider(decider, np.random.default_rng(field_seed))
     members = participants[participants["group"] == group]
+    style = "alone"
+    if experiment == "dyadic":
+        style = "parallel" if rng.random() < s.parallel_share[condition] else "serial"
     mean_adherence = s.adherence.get(condition, 1.0)
+    if mean_adherence < 1.0:  # a condition with a distance rule
+        mean_adherence = float(
+            np.clip(mean_adherence + s.style_adherence.get(style, 0.0), 0, 0.999)
+        )
     adherence = dict(
         zip(
             members["role"],
@@ -440,14 +466,11 @@ def simulate_group(
         zip(members["role"], np.exp(rng.normal(0.0, s.speed_sd, len(members))), strict=True)
     )
     handed = dict(zip(members["role"], members["handedness"], strict=True))
-    style = "alone"
-    if experiment == "dyadic":
-        style = "parallel" if rng.random() < s.parallel_share[condition] else "serial"
     samples, blocks, picks, trials = [], [], [], []
     for index, character in enumerate(MOTION_CHARACTERS):
         scene = _Scene(initial_layout(index, rng.permutation(len(BLOCK_IDS))), list(BLOCK_IDS))
         hands = {a: _Hand(rest_xy(a, handed[a]), speed[a], rng, s) for a in members["role"]}
-        trial = _Trial(condition, character, scene, hands, adherence, rng, s)
+        trial = _Trial(condition, character, scene, hands, adherence, rng, s, person)
         conflicts = {
             "alone": trial.run_alone,
             "serial": trial.run_serial,
@@ -491,22 +514,31 @@ def simulate_group(
     return samples, blocks, picks, trials
 
 
-def simulate_motion(experiment: str, seed: int, s: MotionSettings) -> dict[str, pd.DataFrame]:
-    """The four log tables of one experiment (plus the simulator's truth per trial)."""
+def simulate_motion(
+    experiment: str,
+    seed: int,
+    s: MotionSettings,
+    conditions: tuple[str, ...] = CONDITIONS,
+    decider: FieldDeciderSettings | None = None,
+) -> dict[str, pd.DataFrame]:
+    """The four log tables of one experiment (plus the simulator's truth per trial), of
+    the given conditions; with a decider, its people decide with a DNF of known parameters."""
     per_condition = (
         s.individuals_per_condition if experiment == "individual" else s.dyads_per_condition
     )
     prefix = "I" if experiment == "individual" else "D"
-    groups = [f"{prefix}{i + 1:02d}" for i in range(per_condition * len(CONDITIONS))]
+    groups = [f"{prefix}{i + 1:02d}" for i in range(per_condition * len(conditions))]
     root = np.random.SeedSequence([seed, EXPERIMENTS_INDEX[experiment]])
     participant_seed, *group_seeds = root.spawn(1 + len(groups))
     participants = simulate_participants(
         experiment, groups, np.random.default_rng(participant_seed)
     )
-    condition_of = dict(zip(groups, np.repeat(CONDITIONS, per_condition), strict=True))
+    condition_of = dict(zip(groups, np.repeat(conditions, per_condition), strict=True))
     samples, blocks, picks, trials = [], [], [], []
     for group, group_seed in zip(groups, group_seeds, strict=True):
-        out = simulate_group(experiment, condition_of[group], group, participants, group_seed, s)
+        out = simulate_group(
+            experiment, condition_of[group], group, participants, group_seed, s, decider
+        )
         samples += out[0]
         blocks += out[1]
         picks += out[2]

@@ -254,37 +254,15 @@ def _reference_convolution(f: np.ndarray, sigma: float, amplitude: float) -> np.
     return amplitude * convolve2d(f, np.outer(*taps), mode="same")
 
 
-def test_split_inhibition_is_the_kernels_inhibitory_part():
-    shape, (c_e, s_e, c_i, s_i, c_gi) = (12, 17), (8.0, 1.5, 5.0, 4.0, -0.3)
-    kernel = MixtureKernel(
-        name="k",
-        shape=shape,
-        c_e=c_e,
-        s_e=s_e,
-        c_i=c_i,
-        s_i=s_i,
-        c_gi=c_gi,
-        circular=False,
-        split_inhibition=True,
-    )
-    state = kernel.init(1, 1, np.float64)
-    f = np.random.default_rng(4).random((1, 1, *shape))
-    kernel.step(state, [f], 1, 1.0)
-    inhibition = _reference_convolution(f[0, 0], s_i, -c_i) + c_gi * f.sum()
-    np.testing.assert_allclose(state["inhibition"][0, 0], inhibition, atol=1e-12)
-    excitation = _reference_convolution(f[0, 0], s_e, c_e)
-    np.testing.assert_allclose(state["output"][0, 0], excitation + inhibition, atol=1e-12)
-
-
 def test_a_link_can_carry_another_component():
     shape = (5, 6)
     arch = Architecture.from_links(
         [
             NeuralField(name="u", shape=shape, tau=10, h=-5, beta=4),
-            MixtureKernel(name="k", shape=shape, c_e=1, s_e=1, c_i=1, s_i=2, split_inhibition=True),
+            MixtureKernel(name="k", shape=shape, c_e=1, s_e=1, c_i=1, s_i=2),
             NeuralField(name="v", shape=shape, tau=10, h=-5, beta=4),
         ],
-        [("u", "k"), ("k.inhibition", "v")],
+        [("u", "k"), ("u.activation", "v")],
     )
     (link,) = arch.inputs_of("v")
-    assert (link.source, link.component) == ("k", "inhibition")
+    assert (link.source, link.component) == ("u", "activation")

@@ -3,13 +3,11 @@
 import numpy as np
 import pytest
 
-from dnf_core import Architecture, GaussStimulus, MixtureKernel, NeuralField, Simulation
 from dnf_core.policies import (
     NO_BLOCK,
     Scenes,
     accuracy_per_trial,
     error_rate,
-    record_activation,
     replay,
     replay_error,
 )
@@ -87,53 +85,6 @@ def test_parameter_sets_are_independent():
     assert (predictions[1] == NO_BLOCK).all()
 
 
-def reach(start, goal, samples, arrive):
-    """Wrist cells moving from start to goal in `arrive` samples, then resting there."""
-    s = np.clip(np.arange(samples) / arrive, 0, 1)[:, None]
-    return np.asarray(start, float) + s * (np.asarray(goal, float) - np.asarray(start, float))
-
-
-def dyad(own, partner, samples=40):
-    blocks = np.array([[[10, 5], [10, 15], [10, 25]]], float)
-    return Scenes(
-        SHAPE,
-        blocks,
-        np.ones((1, samples, 3), bool),
-        own[None],
-        np.ones((1, samples), bool),
-        np.full((1, samples), 3),
-        partner[None],
-    )
-
-
-# The same field with a stronger inhibition, so a partner's peak can hold the own field down.
-NEGOTIATING = {**SELECTIVE, "c_i": [20.0], "c_gi": [-0.1]}
-
-
-def test_negotiation_inhibits_the_slower_agent_reaching_for_the_same_block():
-    goal = (10, 25)
-    slow = reach((19, 20), goal, 40, 38)
-    fast = reach((0, 28), goal, 40, 12)
-    own_slow = replay(NEGOTIATING, dyad(slow, fast), negotiation=True)[0, 0]
-    own_fast = replay(NEGOTIATING, dyad(fast, slow), negotiation=True)[0, 0]
-    alone = replay(NEGOTIATING, dyad(slow, fast))[0, 0]
-    approach = slice(26, 36)  # the slow agent is near, the fast one already there
-    assert (alone[approach] == 3).all()  # without the layer the slow agent goes for it too
-    assert (own_slow[approach] == NO_BLOCK).all()  # with it, it is held back
-    assert (own_fast[15:] == 3).all()  # while the faster agent keeps its decision
-
-
-def test_negotiation_leaves_an_agent_alone_when_the_partner_is_elsewhere():
-    own = reach((19, 20), (10, 25), 40, 20)
-    partner = reach((0, 2), (10, 5), 40, 20)  # going for block 1
-    assert replay(NEGOTIATING, dyad(own, partner), negotiation=True)[0, 0, -1] == 3
-
-
-def test_negotiation_needs_the_partner():
-    with pytest.raises(ValueError, match="partner_wrist"):
-        replay(SELECTIVE, scene((14, 23)), negotiation=True)
-
-
 def test_bucketed_error_equals_the_padded_replay():
     rng = np.random.default_rng(0)
     n, samples = 5, 30
@@ -150,61 +101,22 @@ def test_bucketed_error_equals_the_padded_replay():
         assert np.allclose(replay_error(params, scenes, buckets), padded)
 
 
-def test_negotiation_coupling_is_a_separate_inhibitory_kernel_computed_once():
-    """The layer written out with two coupling kernels of their own (c_e = 0) gives the
-    same fields as the shared-inhibition architecture of dnf_core.policies."""
-    own, partner = np.array([12.0, 22.0]), np.array([6.0, 24.0])
-    steps, p = 25, {k: v[0] for k, v in NEGOTIATING.items()}
-    blocks = np.array([[10, 5], [10, 15], [10, 25]], float)
+def test_an_online_policy_decides_what_the_replay_of_the_same_scene_decides():
+    from dnf_core.online import OnlinePolicy
 
-    def stimulus(name, positions, sigma):
-        return GaussStimulus(
-            name=name, shape=SHAPE, positions=positions, sigma=sigma, amplitude=3.0, circular=False
-        )
-
-    def kernel(name, c_e):
-        return MixtureKernel(
-            name=name,
-            shape=SHAPE,
-            c_e=c_e,
-            s_e=p["s_e"],
-            c_i=p["c_i"],
-            s_i=p["s_i"],
-            c_gi=p["c_gi"],
-            circular=False,
-        )
-
-    fields = [
-        NeuralField(name=n, shape=SHAPE, tau=p["tau"], h=p["h"], beta=p["beta"]) for n in "uv"
-    ]
-    written_out = Architecture.from_links(
-        [
-            stimulus("blocks", blocks, 1.0),
-            stimulus("wrist", own[None], p["s_w"]),
-            stimulus("partner_wrist", partner[None], p["s_w"]),
-            *fields,
-            kernel("lateral", p["c_e"]),
-            kernel("partner_lateral", p["c_e"]),
-            kernel("from_partner", 0.0),
-            kernel("to_partner", 0.0),
-        ],
-        [
-            ("blocks", "u"),
-            ("wrist", "u"),
-            ("blocks", "v"),
-            ("partner_wrist", "v"),
-            ("u", "lateral"),
-            ("lateral", "u"),
-            ("v", "partner_lateral"),
-            ("partner_lateral", "v"),
-            ("v", "from_partner"),
-            ("from_partner", "u"),
-            ("u", "to_partner"),
-            ("to_partner", "v"),
-        ],
+    rng = np.random.default_rng(4)
+    n, samples = 3, 35
+    wrists = rng.uniform([2, 2], [18, 28], (n, 1, 2)) + np.cumsum(
+        rng.normal(0, 0.7, (n, samples, 2)), 1
     )
-    expected = Simulation(written_out).run(steps, ["u.activation", "v.activation"])
-    scenes = dyad(np.tile(own, (steps, 1)), np.tile(partner, (steps, 1)), samples=steps)
-    got = record_activation(NEGOTIATING, scenes, list(range(steps)), negotiation=True)
-    np.testing.assert_allclose(got["u"][:, 0], expected["u.activation"][:, 0, 0], atol=1e-9)
-    np.testing.assert_allclose(got["v"][:, 0], expected["v.activation"][:, 0, 0], atol=1e-9)
+    present = np.ones((n, samples, 3), bool)
+    present[0, 20:, 2] = False  # a block picked in the middle of a trial
+    blocks = np.tile(np.array([[10.0, 5], [10, 15], [10, 25]]), (n, 1, 1))
+    scenes = Scenes(
+        SHAPE, blocks, present, wrists, np.ones((n, samples), bool), np.zeros((n, samples), int)
+    )
+    replayed = replay(SELECTIVE, scenes)[0]
+    online = OnlinePolicy(SELECTIVE, SHAPE, blocks)
+    decided = np.stack([online.step(wrists[:, s], present[:, s]) for s in range(samples)], axis=1)
+    assert (replayed != NO_BLOCK).any()
+    np.testing.assert_array_equal(decided, replayed)

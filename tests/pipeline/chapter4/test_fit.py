@@ -14,12 +14,12 @@ from pipeline.chapter4.fit import (
     trial_rows,
 )
 from pipeline.chapter4.result import FitResult
-from pipeline.chapter4.scenes import Grid, TrialIndex, build_scenes, colour_shortlist
+from pipeline.chapter4.scenes import TrialIndex, build_scenes, colour_shortlist
 from pipeline.exhibits.chapter4 import table_4_1
 from pipeline.measures.motion import downsample, next_block_labels
 from pipeline.reproduction.compare import compare, read_reported
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
-from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M
+from pipeline.task_geometry import COLOUR_OF_BLOCK, COLOUR_ORDER, TABLE_SIZE_M, Grid
 
 
 @pytest.fixture(scope="module")
@@ -171,9 +171,12 @@ def _fit(model_acc: dict[str, tuple[float, float]], other: float = 50.0) -> dict
     }
     return FitResult(
         model="m",
+        replicate=1,
+        seed=1,
         profile="quick",
-        ga={"population": 4, "max_generations": 1, "stall_generations": 50},
+        optimiser={"optimizer": "ga", "population": 4},
         generations=1,
+        evaluations=4,
         train_error=0.5,
         parameters={},
         split={},
@@ -184,10 +187,10 @@ def _fit(model_acc: dict[str, tuple[float, float]], other: float = 50.0) -> dict
 def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
     reported = read_reported(root / "data/reported/thesis_numbers.csv")
     fits = {
-        "distance": _fit({"train": (89.52, 3.72), "test": (80.0, 4.28)}),
-        "colour_distance": _fit({"train": (86.7, 2.94), "test": (86.26, 3.08)}),
+        "distance": [_fit({"train": (89.52, 3.72), "test": (80.0, 4.28)})],
+        "colour_distance": [_fit({"train": (86.7, 2.94), "test": (86.26, 3.08)})],
     }
-    fits["distance"].uninstructed = {"mean": 87.78, "sd": 2.0, "n": 9}
+    fits["distance"][0].uninstructed = {"mean": 87.78, "sd": 2.0, "n": 9}
     built = table_4_1(fits, reported)
     assert built.display.iloc[0]["Distance"] == "89.52%"  # the printed row, from the CSV
     verdicts = compare(reported, "4.1", built.values).set_index(["row", "column"])["verdict"]

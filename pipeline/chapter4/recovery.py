@@ -1,0 +1,143 @@
+"""Parameter recovery: fit data made by a Distance DNF of known parameters (Chapter 4).
+
+Evidence that fitting works, independent of how closely the simulator resembles the
+thesis's participants: for each of several generating sets (the reference set of the
+config scaled by seeded log-normal factors, clipped to the search box), synthetic people
+decide with that field (`pipeline.synthetic.field_decider`: sensory noise on the wrist they
+sense, the simulator's motor noise), the same pipeline derives the fitting input and the
+same optimiser fits it from the search box. Reported per set: the true and the recovered
+parameters, the fitted model's accuracy beside the generating model's own accuracy on the
+same trials (the ceiling: a person decides at reach onset, the label is the next grasp),
+and, per parameter, how much the training error rises when that parameter alone moves
+away from its true value (a flat profile: the data cannot pin it down).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from dnf_core.policies import PARAMETERS, replay, replay_error
+from pipeline.chapter4.fit import (
+    BOUNDS,
+    accuracy_summary,
+    as_params,
+    box,
+    nearest_block,
+    split_groups,
+)
+from pipeline.chapter4.optimise import fit_seed, minimise
+from pipeline.chapter4.scenes import build_scenes
+from pipeline.measures.motion import fit_input
+from pipeline.synthetic.field_decider import FieldDeciderSettings
+from pipeline.synthetic.motion import MotionSettings, simulate_motion
+from pipeline.task_geometry import Grid
+
+PROFILE_POINTS = 7  # values per parameter in its one-parameter error profile
+PROFILE_WIDTH = 0.25  # the profile spans the true value +- this share of the box
+BUCKETS = 4
+
+
+@dataclass(frozen=True)
+class RecoverySettings:
+    """The config's chapter4.recovery section (and the run's seed, grid and split)."""
+
+    seed: int
+    sets: int
+    participants: int
+    sensory_noise_m: float
+    spread: float
+    reference: Mapping[str, float]
+    optimiser: Mapping
+    grid_cell_m: float
+    train_share: float
+    downsample: int
+
+
+def generating_set(settings: RecoverySettings, k: int) -> dict[str, float]:
+    """Generating set k (1-based): the reference times log-normal factors, in the box."""
+    rng = np.random.default_rng(fit_seed(settings.seed, "recovery_set", k))
+    out = {}
+    for name in PARAMETERS:
+        low, high = BOUNDS[name]
+        value = settings.reference[name] * float(np.exp(rng.normal(0.0, settings.spread)))
+        out[name] = float(np.clip(value, low + 0.05 * (high - low), high - 0.05 * (high - low)))
+    return out
+
+
+def error_profiles(
+    truth: np.ndarray, scenes, points: int = PROFILE_POINTS
+) -> dict[str, dict[str, list[float]]]:
+    """Training error with one parameter at a time moved over its true value +-
+    PROFILE_WIDTH of its box (the others at their true values; the first point is the
+    truth): {parameter: {"values": [...], "error": [...]}}."""
+    out = {}
+    for k, name in enumerate(PARAMETERS):
+        low, high = BOUNDS[name]
+        half = PROFILE_WIDTH * (high - low)
+        around = np.linspace(truth[k] - half, truth[k] + half, points - 1)
+        values = np.clip(np.concatenate([[truth[k]], around]), low, high)
+        sets = np.repeat(truth[None], points, axis=0)
+        sets[:, k] = values
+        errors = replay_error(as_params(sets), scenes, BUCKETS)
+        out[name] = {"values": values.tolist(), "error": errors.tolist()}
+    return out
+
+
+def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) -> dict:
+    """Simulate, fit and score generating set k; the record the recovery table reads."""
+    truth = generating_set(settings, k)
+    decider = FieldDeciderSettings(
+        truth, grid_cell_m=settings.grid_cell_m, sensory_noise_m=settings.sensory_noise_m
+    )
+    motion = MotionSettings(individuals_per_condition=settings.participants)
+    logs = simulate_motion(
+        "individual", fit_seed(settings.seed, "recovery_cohort", k), motion, ("distance",), decider
+    )
+    samples = fit_input(logs["samples"], logs["picks"], settings.downsample)
+    scenes, index = build_scenes(samples, logs["blocks"], logs["picks"], Grid(settings.grid_cell_m))
+    split = split_groups(
+        index.frame["group"].unique().tolist(), settings.seed, settings.train_share
+    )
+    train = scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
+
+    def objective(genes: np.ndarray) -> np.ndarray:
+        return replay_error(as_params(genes), train, BUCKETS)
+
+    seed = fit_seed(settings.seed, "recovery_fit", k)
+    optimum = minimise(
+        objective,
+        box(BOUNDS, PARAMETERS),
+        settings.optimiser,
+        seed=seed,
+        name=f"recovery set {k}",
+        checkpoint=checkpoint,
+        identity={"recovery_set": k, "truth": truth},
+        workers=workers,
+    )
+    true_vector = np.array([truth[p] for p in PARAMETERS])
+
+    def scored(vector: np.ndarray) -> dict:
+        return accuracy_summary(replay(as_params(vector[None]), scenes)[0], scenes, index, split)
+
+    return {
+        "set": k,
+        "seed": seed,
+        "true": truth,
+        "recovered": dict(zip(PARAMETERS, map(float, optimum.best), strict=True)),
+        "train_error": {"true": float(objective(true_vector[None])[0]), "recovered": optimum.score},
+        "accuracy": {
+            "generating": scored(true_vector),
+            "fitted": scored(optimum.best),
+            "nearest_block": accuracy_summary(nearest_block(scenes), scenes, index, split),
+        },
+        "profiles": error_profiles(true_vector, train),
+        "evaluations": optimum.evaluations,
+        "participants": {
+            "train": int((np.array(list(split.values())) == "train").sum()),
+            "test": int((np.array(list(split.values())) == "test").sum()),
+        },
+    }
