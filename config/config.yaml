@@ -2,7 +2,9 @@
 seed: 20240101
 
 input:
-  # "synthetic" builds the embedded synthetic cohort under data/raw/synthetic/.
+  # "synthetic" builds the embedded calibrated cohort under data/raw/synthetic/;
+  # "closed_loop" takes Experiments 1-2 from the closed-loop sessions (the fitted
+  # architecture as the robot), questionnaires and the car task from the calibrated cohort.
   # For real logs give both CSV files (schemas in README, "Using real data"):
   # hrc: {characters: data/raw/hrc_characters.csv, questionnaire: data/raw/questionnaire_items.csv}
   hrc: synthetic
@@ -59,6 +61,17 @@ chapter4:
     spread: 0.3
     reference: {tau: 8, h: -3, c_e: 25, s_e: 3, c_i: 20, s_i: 8, beta: 3, c_gi: -0.1, s_w: 4}
     profile: {optimizer: ga, population: 40, max_generations: 12, stall_generations: 50}
+
+# Closed-loop HRC sessions (Chapter 5): the fitted architecture acts as the robot (the
+# Colour and Distance integrator and its negotiation layer, replicate 1), beside a
+# simulated person and a wizard. Their objective measures are data of the simulation, not
+# calibration; every number below is an assumption (the thesis gives no timings).
+closed_loop:
+  participants: 40                     # per experiment, as in Section 5.5
+  human: {adherence: 0.9, wait_for_robot: 0.2, adapt_step: 0.15, notice_robot: 0.5, reset_s: 5.0}
+  robot: {ready_xy: [-0.25, 0.28], speed_m_s: 0.25, min_move_s: 0.6, grasp_s: 1.5, place_s: 1.2, wait_s: 1.0}
+  wizard: {delay_s: 0.5, lapse: 0.05}
+  power: {resamples: 400, n_grid: [10, 20, 40, 80, 160]}
 
 analysis:
   alpha: 0.05                          # Jarque-Bera significance level (MATLAB default)

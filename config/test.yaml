@@ -18,3 +18,7 @@ chapter4:
     sets: 2
     participants: 4
     profile: {population: 16, max_generations: 3}
+
+closed_loop:
+  participants: 6
+  power: {resamples: 50}

@@ -101,17 +101,11 @@ def demonstrate(
     return sim.get("memory")[0, 0].copy()
 
 
-def select_colours(
-    trace: np.ndarray, present: np.ndarray, s: ColourFieldSettings = ColourFieldSettings()
-) -> np.ndarray:
-    """The colour the field selects per trial and sample, (T, S), from present (T, S, C)
-    (which colours still have a block on the table); NO_DECISION where none is selected."""
-    n_trials, n_samples, n_colours = present.shape
-    clock = SampleClock()
-
-    def amplitude(_step: int) -> np.ndarray:
-        return s.input_amplitude * present[:, clock.sample]
-
+def _execution(
+    trace: np.ndarray, n_colours: int, amplitude, n_trials: int, s: ColourFieldSettings
+) -> Simulation:
+    """The execution field: an input at every colour still on the table (amplitude(step),
+    (T, C)), and the demonstrated trace inhibiting later colours."""
     elements = [
         _colour_input("present", n_colours, amplitude, s),
         *_field(s),
@@ -137,12 +131,51 @@ def select_colours(
     ]
     sim = Simulation(Architecture.from_links(elements, links), n_trials=n_trials)
     sim.states["memory"]["output"][:] = trace
-    selected = np.full((n_trials, n_samples), NO_DECISION)
+    return sim
+
+
+def _selected(sim: Simulation, present: np.ndarray, s: ColourFieldSettings) -> np.ndarray:
+    n_trials, n_colours = present.shape
     sites = np.broadcast_to(s.sites(n_colours), (n_trials, n_colours, 1))
+    values = activation_at(sim.get("u", "activation")[0], sites)
+    return best_candidate(values, 0.0, valid=present)
+
+
+def select_colours(
+    trace: np.ndarray, present: np.ndarray, s: ColourFieldSettings = ColourFieldSettings()
+) -> np.ndarray:
+    """The colour the field selects per trial and sample, (T, S), from present (T, S, C)
+    (which colours still have a block on the table); NO_DECISION where none is selected."""
+    n_trials, n_samples, n_colours = present.shape
+    clock = SampleClock()
+    sim = _execution(
+        trace, n_colours, lambda _step: s.input_amplitude * present[:, clock.sample], n_trials, s
+    )
+    selected = np.full((n_trials, n_samples), NO_DECISION)
     for sample in range(n_samples):
         clock.sample = sample
         for _ in range(s.settle_steps):
             sim.step()
-        values = activation_at(sim.get("u", "activation")[0], sites)
-        selected[:, sample] = best_candidate(values, 0.0, valid=present[:, sample])
+        selected[:, sample] = _selected(sim, present[:, sample], s)
     return selected
+
+
+class OnlineColour:
+    """The Colour policy over T scenes, stepped online: each `step(present)` takes which
+    colours have a block on the table, (T, C), and returns the selected colour (T,)
+    (NO_DECISION where none), as `select_colours` would for that sample."""
+
+    def __init__(
+        self, trace: np.ndarray, n_trials: int, n_colours: int, s: ColourFieldSettings | None = None
+    ) -> None:
+        self.s = s or ColourFieldSettings()
+        self.present = np.zeros((n_trials, n_colours), dtype=bool)
+        self.sim = _execution(
+            trace, n_colours, lambda _step: self.s.input_amplitude * self.present, n_trials, self.s
+        )
+
+    def step(self, present: np.ndarray) -> np.ndarray:
+        self.present[:] = present
+        for _ in range(self.s.settle_steps):
+            self.sim.step()
+        return _selected(self.sim, self.present, self.s)

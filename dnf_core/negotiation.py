@@ -123,14 +123,21 @@ def _kernel(name: str, shape, params) -> MixtureKernel:
 def layer(params: dict[str, np.ndarray], inputs: LayerInputs, clock: list[int]) -> Architecture:
     """The two negotiation fields on the recorded policy activations, coupled both ways.
     clock[0] is the step the recorded activations are read at (the replay advances it)."""
-    shape = inputs.own.shape[2:]
 
     def recorded(array):
         return lambda _step: array[:, clock[0]]
 
+    return layer_architecture(
+        params, inputs.own.shape[2:], recorded(inputs.own), recorded(inputs.partner)
+    )
+
+
+def layer_architecture(params: dict[str, np.ndarray], shape, own, partner) -> Architecture:
+    """The two negotiation fields riding on the activations own(step) and partner(step)
+    of the policy fields under them ((T, *shape) arrays), coupled both ways."""
     elements = [
-        ScheduledInput(name="own_policy", shape=shape, values=recorded(inputs.own)),
-        ScheduledInput(name="partner_policy", shape=shape, values=recorded(inputs.partner)),
+        ScheduledInput(name="own_policy", shape=shape, values=own),
+        ScheduledInput(name="partner_policy", shape=shape, values=partner),
         ModulatedField(name="own", shape=shape, tau=params["tau"], beta=params["beta"]),
         ModulatedField(name="partner", shape=shape, tau=params["tau"], beta=params["beta"]),
         _kernel("partner_to_own", shape, params),

@@ -80,3 +80,89 @@ class OnlinePolicy:
     def activation(self) -> np.ndarray:
         """(T, *shape) current activation."""
         return self.sim.get("u", "activation")[0]
+
+
+class OnlineArchitecture:
+    """The decision-making architecture of Fig 3.1 run online over T scenes: the Colour
+    policy's shortlist (its trace demonstrated the colour order), the policy integrator as
+    the agent's own model (fed its own hand) and as the internal simulation of the partner
+    (fed the partner's wrist), and the negotiation layer riding on both. Each step returns
+    both decisions, with the layer and without it (the own integrator alone).
+
+    colour_of_block (K,): each block's colour index in the colour order; blocks (T, K, 2).
+    """
+
+    def __init__(
+        self,
+        policy: dict[str, np.ndarray],
+        layer: dict[str, np.ndarray],
+        shape: tuple[int, int],
+        blocks: np.ndarray,
+        colour_of_block: np.ndarray,
+        trace: np.ndarray,
+        stimuli: StimulusSettings | None = None,
+    ) -> None:
+        from dnf_core.colour_policy import OnlineColour
+        from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_architecture
+
+        self.colour_of_block = np.asarray(colour_of_block)
+        n_colours = int(self.colour_of_block.max()) + 1
+        self.trace = trace
+        self.colour = OnlineColour(trace, len(blocks), n_colours)
+        self.own = OnlinePolicy(policy, shape, blocks, stimuli)
+        self.partner = OnlinePolicy(policy, shape, self.own.blocks, stimuli)
+        params = {
+            k: np.atleast_1d(np.asarray(layer[k], dtype=float))[:1] for k in NEGOTIATION_PARAMETERS
+        }
+        self.layer = Simulation(
+            layer_architecture(
+                params, shape, lambda _s: self.own.activation, lambda _s: self.partner.activation
+            ),
+            n_trials=len(blocks),
+            dtype=np.float32,
+        )
+        self.shortlist = np.zeros(self.own.blocks.shape[:2], dtype=bool)
+
+    @property
+    def blocks(self) -> np.ndarray:
+        return self.own.blocks
+
+    def new_scene(self, rows: np.ndarray, blocks: np.ndarray) -> None:
+        """New block positions for the given scenes, every field there back at rest."""
+        self.own.blocks[rows] = blocks
+        for sim in (self.own.sim, self.partner.sim, self.layer):
+            sim.reset_trials(rows)
+        self.colour.sim.reset_trials(rows)
+        self.colour.sim.states["memory"]["output"][:, rows] = self.trace
+
+    def step(
+        self, own_hand: np.ndarray, partner_wrist: np.ndarray, on_table: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """One sample: own_hand, partner_wrist (T, 2) cells; on_table (T, K). Returns the
+        decisions with the layer and without it, (T,) blocks 1..K or NO_BLOCK."""
+        colours = np.stack(
+            [
+                on_table[:, self.colour_of_block == c].any(axis=1)
+                for c in range(self.colour.present.shape[1])
+            ],
+            axis=1,
+        )
+        selected = self.colour.step(colours)
+        self.shortlist = on_table & (self.colour_of_block[None, :] == selected[:, None])
+        without = self.own.step(own_hand, self.shortlist)
+        self.partner.step(partner_wrist, self.shortlist)
+        self.layer.step()
+        with_layer = read_decisions(
+            self.layer.get("own", "activation")[0], self.blocks, self.shortlist
+        )
+        return with_layer, without
+
+    def fields(self) -> dict[str, np.ndarray]:
+        """The current activations (T, *shape): own and partner policy, own and partner
+        negotiation field. For figures."""
+        return {
+            "own_policy": self.own.activation,
+            "partner_policy": self.partner.activation,
+            "own_layer": self.layer.get("own", "activation")[0],
+            "partner_layer": self.layer.get("partner", "activation")[0],
+        }

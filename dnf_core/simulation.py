@@ -41,6 +41,24 @@ class Simulation:
             for e in self.architecture.elements
         }
 
+    def reset_trials(self, rows: np.ndarray) -> None:
+        """Put the given trials back to their initial state (a new scene starts there)
+        while the others go on: every state with a trial axis takes its initial values."""
+        fresh = {
+            e.name: e.init(self.n_sets, self.n_trials, self.dtype)
+            for e in self.architecture.elements
+        }
+        for name, state in self.states.items():
+            for key, value in state.items():
+                if (
+                    isinstance(value, np.ndarray)
+                    and value.ndim >= 2
+                    and value.shape[1] == self.n_trials
+                ):
+                    if not value.flags.writeable:  # a broadcast stimulus: re-rendered next step
+                        continue
+                    value[:, rows] = fresh[name][key][:, rows]
+
     def step(self) -> None:
         self.time += 1
         for element in self.architecture.elements:

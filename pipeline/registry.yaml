@@ -140,6 +140,24 @@ tables:
     measures: [robot_task_share, completion_time, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "none"
     caption: "PyMC estimate of the model-minus-human difference per measure with its 95% HDI and the posterior shares below, inside and above the ROPE (beside Tables 5.10-5.11)."
+  - id: table_closed_loop_effects
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Closed-loop sessions: effects"
+    reported: "none"
+    caption: "Effects of the closed-loop sessions (the fitted architecture as the robot) per experiment and objective measure, beside the thesis's: means, difference, Cohen's d and d_z, paired t and the thesis's ANOVA, and whether the direction agrees."
+  - id: table_closed_loop_power
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Closed-loop sessions: power"
+    reported: "none"
+    caption: "Monte Carlo power of the Chapter 5 tests on the simulated population, at the thesis's n = 40 and beside it, and the n needed for 80% power."
+  - id: table_rope_sensitivity
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Closed-loop sessions: ROPE sensitivity"
+    reported: "none"
+    caption: "How the Bayesian 'similar' verdict of model vs wizard depends on the ROPE: the probability of a negligible difference at the configured ROPE, and the ROPE from which similarity is automatic for the sessions' spread."
   - id: table_5_12
     chapter: "5"
     builder: conflict_counts
@@ -476,6 +494,22 @@ figures:
     experiment: exp2
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     caption: "Bar graph for the Godspeed questionnaire. Mean value of all categories for the second experiment. Error bars are +-1 SEM (Standard Error of Mean)."
+  - id: fig_rope_sensitivity
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Closed-loop sessions: ROPE sensitivity"
+    caption: "P(difference is negligible) of model vs wizard as the ROPE widens, per objective measure; dots: the configured ROPE; dashed: 0.95."
+  - id: fig_session
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Closed-loop session"
+    caption: "One closed-loop session from above: the robot's own negotiation field and its simulation of the person, the blocks (the robot's target outlined), the person's hand and the robot's gripper."
+  - id: anim_session
+    chapter: "5"
+    rule: closed_loop_exhibits
+    label: "Animation: a closed-loop session"
+    formats: [gif]
+    caption: "The robot's two negotiation fields over one character of a closed-loop session, one frame per step of the architecture."
   - id: fig_6_3
     chapter: "6"
     builder: condition_bars

@@ -39,7 +39,7 @@ def _table(args: argparse.Namespace) -> None:
     write_table(args.id, built, args.data_label, Path(args.prefix))
     targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
     reported = read_reported(args.reported)
-    constructed = calibrated_rows(targets, entry["reported"])
+    constructed = calibrated_rows(targets, entry["reported"], tuple(args.simulated))
     write_csv(args.comparison, compare(reported, entry["reported"], built.values, constructed))
 
 
@@ -68,6 +68,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--data-label", required=True, help="data source named in the caption")
     p.add_argument("--targets", help="synthetic targets YAML: marks by-construction numbers")
+    p.add_argument(
+        "--simulated",
+        nargs="*",
+        default=[],
+        help="experiments whose objective measures are closed-loop sessions (data)",
+    )
     p.add_argument("--prefix", required=True, help="output stem, e.g. reports/tables/table_5_1")
     p.add_argument("--comparison", required=True, help="output comparison CSV")
     p.set_defaults(func=_table)

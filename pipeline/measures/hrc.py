@@ -59,17 +59,7 @@ def participant_measures(
     car = car_trials(characters, questionnaire)
     characters = characters[characters["experiment"].isin(CHARACTER_EXPERIMENTS)]
     _check_design(characters, characters_path)
-    share = characters["blocks_robot"] / characters["blocks_total"]
-    objective = (
-        characters.assign(robot_task_share=share)
-        .groupby(KEYS, as_index=False)
-        .agg(
-            completion_time=("time_s", "sum"),
-            robot_task_share=("robot_task_share", "mean"),
-            conflicts=("conflicts", "sum"),
-        )
-        .melt(id_vars=KEYS, var_name="measure", value_name="value")
-    )
+    objective = objective_measures(characters)
     godspeed = questionnaire[
         (questionnaire["instrument"] == "godspeed")
         & questionnaire["experiment"].isin(CHARACTER_EXPERIMENTS)
@@ -92,6 +82,22 @@ def participant_measures(
     measures = pd.concat(frames, ignore_index=True)
     return measures.sort_values(["experiment", "measure", "condition", "participant"]).reset_index(
         drop=True
+    )
+
+
+def objective_measures(characters: pd.DataFrame) -> pd.DataFrame:
+    """Completion time, robot task share and conflicts per participant and condition
+    (Section 5.6), tidy: experiment, participant, condition, session_order, measure, value."""
+    share = characters["blocks_robot"] / characters["blocks_total"]
+    return (
+        characters.assign(robot_task_share=share)
+        .groupby(KEYS, as_index=False)
+        .agg(
+            completion_time=("time_s", "sum"),
+            robot_task_share=("robot_task_share", "mean"),
+            conflicts=("conflicts", "sum"),
+        )
+        .melt(id_vars=KEYS, var_name="measure", value_name="value")
     )
 
 

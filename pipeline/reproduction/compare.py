@@ -79,19 +79,29 @@ def compare(
     return frame[frame["verdict"] != "not-recomputed"].reset_index(drop=True)
 
 
-def calibrated_rows(targets: Mapping, table: str) -> set[str]:
+OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
+
+
+def calibrated_rows(
+    targets: Mapping, table: str, simulated: tuple[str, ...] = ()
+) -> set[str]:
     """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
     reproduces by construction: the keys of target entries that name that table (or list
-    it among their whole_tables). `targets` is the synthetic calibration targets file."""
+    it among their whole_tables). `targets` is the synthetic calibration targets file;
+    the objective measures of the `simulated` experiments come from closed-loop sessions
+    instead, which are data, not calibration."""
 
-    def walk(node: Mapping):
+    def walk(node: Mapping, section: str | None = None):
         for key, value in node.items():
-            if isinstance(value, Mapping):
-                if value.get("table") == table:
-                    yield key
-                if table in value.get("whole_tables", ()):
-                    yield ALL_ROWS
-                yield from walk(value)
+            if not isinstance(value, Mapping):
+                continue
+            if section in simulated and key in OBJECTIVE:
+                continue
+            if value.get("table") == table:
+                yield key
+            if table in value.get("whole_tables", ()):
+                yield ALL_ROWS
+            yield from walk(value, section or key)
 
     return set(walk(targets))
 

@@ -36,17 +36,31 @@ def code(cli_module):
 
 
 SEED = config["seed"]
-SYNTHETIC_HRC = config["input"]["hrc"] == "synthetic"
+HRC_SOURCE = config["input"]["hrc"]
+# The calibrated cohort is built for the synthetic source and, for its questionnaires and the
+# car task, for the closed-loop one; the closed-loop sessions give Experiments 1-2 there.
+SYNTHETIC_HRC = HRC_SOURCE in ("synthetic", "closed_loop")
+CLOSED_LOOP_HRC = HRC_SOURCE == "closed_loop"
+CALIBRATED_CHARACTERS = "data/raw/synthetic/hrc_characters.csv"
+CALIBRATED_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
+SIMULATED = "exp1 exp2" if CLOSED_LOOP_HRC else ""  # experiments whose objective data are sessions
 
 if SYNTHETIC_HRC:
-    HRC_CHARACTERS = "data/raw/synthetic/hrc_characters.csv"
-    HRC_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
+    HRC_CHARACTERS = (
+        "data/raw/closed_loop/hrc_characters.csv" if CLOSED_LOOP_HRC else CALIBRATED_CHARACTERS
+    )
+    HRC_QUESTIONNAIRE = CALIBRATED_QUESTIONNAIRE
     TARGETS = config["synthetic"]["hrc"]["targets"]
-    DATA_LABEL = f"synthetic cohort, seed {SEED}"
+    DATA_LABEL = (
+        f"closed-loop sessions with the fitted architecture as the robot (Experiments 1-2) and "
+        f"the calibrated synthetic cohort (questionnaires, car task), seed {SEED}"
+        if CLOSED_LOOP_HRC
+        else f"synthetic cohort, seed {SEED}"
+    )
     CAR_ORDERS = yaml.safe_load(Path(TARGETS).read_text()).get("car", {}).get("orders")
 else:
-    HRC_CHARACTERS = config["input"]["hrc"]["characters"]
-    HRC_QUESTIONNAIRE = config["input"]["hrc"]["questionnaire"]
+    HRC_CHARACTERS = HRC_SOURCE["characters"]
+    HRC_QUESTIONNAIRE = HRC_SOURCE["questionnaire"]
     TARGETS = None
     DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
 

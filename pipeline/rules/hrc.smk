@@ -8,8 +8,8 @@ if SYNTHETIC_HRC:
             targets=TARGETS,
             orders=[CAR_ORDERS] if CAR_ORDERS else [],
         output:
-            characters=HRC_CHARACTERS,
-            questionnaire=HRC_QUESTIONNAIRE,
+            characters=CALIBRATED_CHARACTERS,
+            questionnaire=CALIBRATED_QUESTIONNAIRE,
         params:
             seed=SEED,
             n=config["synthetic"]["hrc"]["n_participants"],

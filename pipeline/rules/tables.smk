@@ -19,6 +19,7 @@ rule table:
         ),
         label=DATA_LABEL,
         targets=f"--targets {TARGETS}" if TARGETS else "",
+        simulated=f"--simulated {SIMULATED}" if SIMULATED else "",
         prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
         code=code("tables"),
     conda:
@@ -28,7 +29,7 @@ rule table:
     shell:
         STEP + " table --id {wildcards.table} --data {input.data}"
         " --reported {input.reported} --alpha {params.alpha} --options {params.options:q}"
-        " --data-label {params.label:q} {params.targets} --prefix {params.prefix}"
+        " --data-label {params.label:q} {params.targets} {params.simulated} --prefix {params.prefix}"
         " --comparison {output.comparison} " + LOGGED
 
 

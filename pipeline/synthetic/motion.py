@@ -111,7 +111,7 @@ def _minimum_jerk(tau: np.ndarray) -> np.ndarray:
     return tau**3 * (10 - 15 * tau + 6 * tau**2)
 
 
-class _Hand:
+class Hand:
     """One wrist: a rest position plus superposed minimum-jerk submovements."""
 
     def __init__(self, rest: np.ndarray, speed: float, rng: np.random.Generator, s: MotionSettings):
@@ -154,7 +154,7 @@ class _Hand:
 
 
 @dataclass
-class _Scene:
+class Scene:
     """Blocks of one trial: positions, colours, what is still on the table."""
 
     xy: np.ndarray  # (7, 2) initial centres
@@ -164,16 +164,16 @@ class _Scene:
         return self.xy[block - 1]
 
 
-def _candidates(condition: str, scene: _Scene, available: list[int]) -> list[int]:
+def _candidates(condition: str, scene: Scene, available: list[int]) -> list[int]:
     """Blocks the instructed policy allows now: the current colour under a colour rule."""
     if condition in COLOUR_RULE_CONDITIONS:
         return current_colour_blocks(scene.remaining, available)
     return list(available)
 
 
-def _choose(
+def choose_block(
     condition: str,
-    scene: _Scene,
+    scene: Scene,
     available: list[int],
     hand: np.ndarray,
     adherence: float,
@@ -253,7 +253,7 @@ class _Trial:
             block, t = self.decider.choose(t, available, self.hands[agent].xy)
         else:
             hand = self.hands[agent].xy(t)
-            block = _choose(
+            block = choose_block(
                 self.condition, self.scene, available, hand, self.adherence[agent], self.rng
             )
         return self.grasp_and_place(agent, block, self.reach(agent, t, block, available))
@@ -310,7 +310,7 @@ class _Trial:
             known = {seen[0]} if seen and seen[1] <= t - self.s.perception_delay_s else set()
             available = [b for b in self.scene.remaining if b not in known | excluded[agent]]
             excluded[agent] = set()
-            block = _choose(
+            block = choose_block(
                 self.condition,
                 self.scene,
                 available,
@@ -356,10 +356,13 @@ def _standardised(rng, n, summary, shift=None) -> np.ndarray:
     """Draws with the summary's exact min and max and (before rounding) its mean and SD.
 
     The extremes go to the lowest and highest draw; the rest are mapped affinely so that
-    the whole sample has the reported mean and SD (ddof=1).
+    the whole sample has the reported mean and SD (ddof=1). Three people or fewer are
+    plain draws from the mean and SD, within the range.
     """
     z = rng.standard_normal(n) + (0 if shift is None else shift)
     mean, sd, low, high = summary
+    if n <= 3:  # too few people to carry the reported extremes and moments exactly
+        return np.clip(mean + sd * z, low, high)
     out = np.empty(n)
     lo, hi = int(np.argmin(z)), int(np.argmax(z))
     middle = np.setdiff1d(np.arange(n), [lo, hi])
@@ -421,7 +424,7 @@ def simulate_participants(
     )
 
 
-def _samples(hand: _Hand, t: np.ndarray, rng: np.random.Generator, s: MotionSettings) -> np.ndarray:
+def _samples(hand: Hand, t: np.ndarray, rng: np.random.Generator, s: MotionSettings) -> np.ndarray:
     xyz = hand.positions(t) + rng.normal(0.0, s.marker_noise_m, (t.size, 3))
     n_drops = rng.poisson(s.dropouts_per_minute * t[-1] / 60.0)
     for start in rng.integers(0, t.size, n_drops):
@@ -468,8 +471,8 @@ def simulate_group(
     handed = dict(zip(members["role"], members["handedness"], strict=True))
     samples, blocks, picks, trials = [], [], [], []
     for index, character in enumerate(MOTION_CHARACTERS):
-        scene = _Scene(initial_layout(index, rng.permutation(len(BLOCK_IDS))), list(BLOCK_IDS))
-        hands = {a: _Hand(rest_xy(a, handed[a]), speed[a], rng, s) for a in members["role"]}
+        scene = Scene(initial_layout(index, rng.permutation(len(BLOCK_IDS))), list(BLOCK_IDS))
+        hands = {a: Hand(rest_xy(a, handed[a]), speed[a], rng, s) for a in members["role"]}
         trial = _Trial(condition, character, scene, hands, adherence, rng, s, person)
         conflicts = {
             "alone": trial.run_alone,

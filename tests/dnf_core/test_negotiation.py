@@ -146,3 +146,65 @@ def test_the_bucketed_layer_error_equals_the_padded_replay():
 def test_layer_inputs_must_come_with_both_agents():
     with pytest.raises(TypeError):
         LayerInputs(own=np.zeros((1, 2, *SHAPE)))
+
+
+def test_the_online_architecture_decides_as_the_replays_of_the_same_scene():
+    """Colour shortlist, own and partner integrator and the layer, fed step by step, make
+    the decisions the offline replays make of the recorded scene."""
+    from dnf_core.colour_policy import demonstrate, select_colours
+    from dnf_core.online import OnlineArchitecture
+
+    rng = np.random.default_rng(8)
+    n, samples = 3, 40
+    blocks = np.tile(np.array([[10.0, 5], [10, 11], [10, 17], [10, 23], [4, 26]]), (n, 1, 1))
+    colour_of_block = np.array([0, 0, 1, 2, 3])  # the task's four colours
+    on_table = np.ones((n, samples, 5), bool)
+    on_table[:, 12:, 0] = False  # the first colour's blocks go one by one
+    on_table[:, 22:, 1] = False
+    on_table[1, 30:, 3] = False
+    own = np.stack([reach((18, 2 + 4 * k), blocks[0, 1], samples, 10) for k in range(n)])
+    own += rng.normal(0, 0.3, own.shape)
+    partner = np.stack([reach((0, 28 - 3 * k), blocks[0, k % 2], samples, 8 + k) for k in range(n)])
+    trace = demonstrate([0, 1, 2, 3], 4)
+    colours = np.stack([on_table[..., colour_of_block == c].any(-1) for c in range(4)], -1)
+    shortlist = on_table & (
+        colour_of_block[None, None] == select_colours(trace, colours)[..., None]
+    )
+    scenes = Scenes(
+        SHAPE,
+        blocks,
+        shortlist,
+        own,
+        np.ones((n, samples), bool),
+        np.zeros((n, samples), int),
+        partner,
+        np.zeros((n, samples), int),
+    )
+    layer_params = {**INHIBIT, "c_gi": [0.2]}
+    offline_with, _ = replay_layer(layer_params, inputs(scenes))
+    offline_without = replay(POLICY, scenes)[0]
+    online = OnlineArchitecture(POLICY, layer_params, SHAPE, blocks, colour_of_block, trace)
+    decided = [online.step(own[:, s], partner[:, s], on_table[:, s]) for s in range(samples)]
+    with_layer = np.stack([d[0] for d in decided], axis=1)
+    without = np.stack([d[1] for d in decided], axis=1)
+    assert (offline_without != NO_BLOCK).any()
+    np.testing.assert_array_equal(without, offline_without)
+    np.testing.assert_array_equal(with_layer, offline_with[0])
+
+
+def test_a_new_scene_starts_its_fields_at_rest_while_the_others_go_on():
+    from dnf_core.colour_policy import demonstrate
+    from dnf_core.online import OnlineArchitecture
+
+    blocks = np.tile(BLOCKS, (2, 1, 1))
+    online = OnlineArchitecture(
+        POLICY, INHIBIT, SHAPE, blocks, np.array([0, 0, 0]), demonstrate([0], 1)
+    )
+    for _ in range(20):
+        online.step(np.array([[10.0, 24], [10.0, 6]]), np.zeros((2, 2)), np.ones((2, 3), bool))
+    before = {k: v.copy() for k, v in online.fields().items()}
+    online.new_scene(np.array([0]), BLOCKS[None, ::-1])
+    after = online.fields()
+    assert np.allclose(after["own_policy"][0], POLICY["h"][0])  # back at the resting level
+    np.testing.assert_array_equal(after["own_policy"][1], before["own_policy"][1])
+    np.testing.assert_array_equal(online.blocks[0], BLOCKS[::-1])

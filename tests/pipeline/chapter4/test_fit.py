@@ -199,3 +199,27 @@ def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
     assert len(verdicts) == 8
     text = compare(reported, "text_4.11", built.values)
     assert text[["row", "verdict"]].values.tolist() == [["uninstructed/all", "match"]]
+
+
+def test_dyadic_scenes_see_the_partners_next_block_at_the_agents_samples():
+    logs = simulate_motion("dyadic", 5, MotionSettings(dyads_per_condition=1), ("distance",))
+    samples = downsample(logs["samples"], logs["picks"], 15)
+    samples["next_block"] = next_block_labels(samples, logs["picks"])
+    scenes, index = build_scenes(
+        samples, logs["blocks"], logs["picks"], Grid(0.03), with_partner=True
+    )
+    agree = []
+    for row, (group, trial, agent) in index.frame.reset_index(drop=True).iterrows():
+        mine = samples[
+            (samples.group == group) & (samples.trial == trial) & (samples.agent == agent)
+        ]
+        partner = "p2" if agent == "p1" else "p1"
+        # the partner's next grasp at my sample times, straight from the picks
+        theirs = mine.assign(agent=partner)
+        expected = next_block_labels(theirs, logs["picks"])
+        got = scenes.partner_labels[row, : len(mine)]
+        agree.append((got == expected).mean())
+    assert min(agree) > 0.97  # equal but within a sample of each of the partner's grasps
+    seen = scenes.as_seen_by_partner()
+    np.testing.assert_array_equal(seen.labels, scenes.partner_labels)
+    np.testing.assert_array_equal(seen.partner_wrist, scenes.wrist)

@@ -1,0 +1,73 @@
+# Closed-loop HRC sessions (Chapter 5): the fitted architecture as the robot; the sessions as
+# an HRC input (input.hrc: closed_loop) and their own exhibits (in every run).
+CLOSED_LOOP_FITS = {
+    "policy": "results/chapter4/colour_distance/r1/fit.json",
+    "layer": "results/chapter4/negotiation_colour_distance/r1/fit.json",
+}
+
+
+rule closed_loop_sessions:
+    input:
+        **CLOSED_LOOP_FITS,
+    output:
+        characters="results/closed_loop/sessions.csv",
+        samples="results/closed_loop/samples.parquet",
+        frames="results/closed_loop/frames.pkl",
+    params:
+        seed=SEED,
+        settings=json.dumps(config["closed_loop"], sort_keys=True),
+        grid=config["chapter4"]["grid_cell_m"],
+        code=code("closed_loop"),
+    conda:
+        ENV
+    log:
+        "logs/closed_loop_sessions.log",
+    shell:
+        STEP + " simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
+        " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer}"
+        " --characters {output.characters} --samples {output.samples} --frames {output.frames} "
+        + LOGGED
+
+
+if CLOSED_LOOP_HRC:
+
+    rule closed_loop_input:
+        input:
+            sessions="results/closed_loop/sessions.csv",
+            calibrated=CALIBRATED_CHARACTERS,
+        output:
+            HRC_CHARACTERS,
+        params:
+            code=code("closed_loop"),
+        conda:
+            ENV
+        log:
+            "logs/closed_loop_input.log",
+        shell:
+            STEP + " closed-loop-input --sessions {input.sessions} --calibrated {input.calibrated}"
+            " --out {output} " + LOGGED
+
+
+rule closed_loop_exhibits:
+    input:
+        sessions="results/closed_loop/sessions.csv",
+        frames="results/closed_loop/frames.pkl",
+        reported=config["reported"],
+    output:
+        outputs_of(registry.of_rule("closed_loop_exhibits")),
+    params:
+        seed=SEED,
+        bayes=json.dumps(config["bayes"], sort_keys=True),
+        power=json.dumps(config["closed_loop"]["power"], sort_keys=True),
+        alpha=config["analysis"]["alpha"],
+        label=f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}",
+        code=code("closed_loop"),
+    conda:
+        ENV
+    log:
+        "logs/closed_loop_exhibits.log",
+    shell:
+        STEP + " closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
+        " --reported {input.reported} --bayes {params.bayes:q} --power {params.power:q}"
+        " --alpha {params.alpha} --seed {params.seed} --data-label {params.label:q}"
+        " --tables-dir reports/tables --figures-dir reports/figures " + LOGGED

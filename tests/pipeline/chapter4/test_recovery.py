@@ -1,0 +1,83 @@
+"""Parameter recovery: generating sets, people who decide with a known field."""
+
+import numpy as np
+
+from dnf_core.policies import PARAMETERS
+from pipeline.chapter4.fit import BOUNDS
+from pipeline.chapter4.recovery import RecoverySettings, generating_set
+from pipeline.synthetic.field_decider import FieldDecider, FieldDeciderSettings
+from pipeline.synthetic.motion import MotionSettings, simulate_motion
+
+REFERENCE = {
+    "tau": 8,
+    "h": -3,
+    "c_e": 25,
+    "s_e": 3,
+    "c_i": 20,
+    "s_i": 8,
+    "beta": 3,
+    "c_gi": -0.1,
+    "s_w": 4,
+}
+SELECTIVE = {
+    "tau": 3,
+    "h": -4,
+    "c_e": 15,
+    "s_e": 2,
+    "c_i": 5,
+    "s_i": 6,
+    "beta": 4,
+    "c_gi": -0.05,
+    "s_w": 3,
+}
+
+
+def settings(**changes):
+    base = dict(
+        seed=1, sets=3, participants=4, sensory_noise_m=0.01, spread=0.3, reference=REFERENCE,
+        optimiser={}, grid_cell_m=0.03, train_share=0.667, downsample=15,
+    )  # fmt: skip
+    return RecoverySettings(**(base | changes))
+
+
+def test_generating_sets_are_seeded_distinct_and_inside_the_search_box():
+    sets = [generating_set(settings(), k) for k in (1, 2, 3)]
+    assert sets[0] == generating_set(settings(), 1)
+    assert sets[0] != sets[1] != sets[2]
+    assert sets[0] != generating_set(settings(seed=2), 1)
+    for s in sets:
+        assert all(BOUNDS[p][0] < s[p] < BOUNDS[p][1] for p in PARAMETERS)
+    assert generating_set(settings(spread=0.0), 1) == {p: float(REFERENCE[p]) for p in PARAMETERS}
+
+
+BLOCKS_XY = np.array([[-0.25, -0.18], [-0.25, -0.12], [-0.25, -0.06], [-0.25, 0.0],
+                      [-0.25, 0.06], [-0.25, 0.12], [-0.25, 0.18]])  # fmt: skip
+
+
+def test_a_person_goes_for_the_block_their_field_selects():
+    person = FieldDecider(FieldDeciderSettings(SELECTIVE), np.random.default_rng(0))
+    person.start_trial(BLOCKS_XY)
+    over_block_6 = lambda t: BLOCKS_XY[5] + np.array([0.02, 0.0])  # noqa: E731
+    block, t = person.choose(1.5, list(range(1, 8)), over_block_6)
+    assert block == 6 and t == 1.5
+    person.grasped(6, 1.6)  # block 6 leaves the table; the hand stays: the neighbours compete
+    block, _ = person.choose(3.0, [1, 2, 3, 4, 5, 7], over_block_6)
+    assert block in (5, 7)
+
+
+def test_a_field_that_never_decides_makes_the_person_wait_then_take_the_nearest():
+    numb = {**SELECTIVE, "h": -20.0}
+    person = FieldDecider(FieldDeciderSettings(numb, max_wait_s=0.9), np.random.default_rng(0))
+    person.start_trial(BLOCKS_XY)
+    block, t = person.choose(1.0, list(range(1, 8)), lambda t: BLOCKS_XY[2] + 0.01)
+    assert block == 3 and t >= 1.9
+
+
+def test_a_field_decided_cohort_differs_from_the_rule_cohort_but_keeps_its_design():
+    motion = MotionSettings(individuals_per_condition=2)
+    rule = simulate_motion("individual", 3, motion, ("distance",))
+    field = simulate_motion("individual", 3, motion, ("distance",), FieldDeciderSettings(SELECTIVE))
+    per_trial = field["picks"].groupby(["group", "trial"])["block_id"]
+    assert len(field["picks"]) == len(rule["picks"])  # every character completed
+    assert (per_trial.nunique() == per_trial.size()).all()  # each block picked once
+    assert not rule["picks"]["block_id"].equals(field["picks"]["block_id"])

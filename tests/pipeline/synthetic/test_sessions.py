@@ -1,0 +1,113 @@
+"""Closed-loop sessions: when decisions count, what a conflict is, the wizard's delay, and
+that a session log is a valid HRC input."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from pipeline.ingest.hrc import HRC_CHARACTERS_SCHEMA, read_validated
+from pipeline.measures.hrc import objective_measures
+from pipeline.synthetic.sessions import (
+    Plan,
+    SessionSettings,
+    _Participant,
+    plans,
+    simulate_sessions,
+)
+from pipeline.synthetic.wizard import WizardSettings, wizard_decision
+from pipeline.task_geometry import initial_layout
+
+# A selective integrator and a layer that inhibits where the partner's field peaks.
+POLICY = dict(tau=3, h=-4, c_e=15, s_e=2, c_i=5, s_i=6, beta=4, c_gi=-0.05, s_w=6)
+LAYER = dict(tau=2, beta=4, c_e=0, s_e=1, c_i=30, s_i=1.5, c_gi=0.0)
+
+
+def participant(condition="negotiation") -> _Participant:
+    layout = initial_layout(0, np.arange(7))
+    plan = Plan(
+        "exp1", "p", (condition, "no_negotiation"), [["H"], ["H"]], [[layout], [layout]], "right"
+    )
+    person = _Participant(plan, SessionSettings(participants=2), np.random.default_rng(0))
+    person.start(0.0)
+    return person
+
+
+def test_once_a_grasp_has_started_a_new_decision_does_not_change_it():
+    person = participant()
+    w = person.world
+    w.robot, w.robot_target, w.grasping, w.robot_at = "grasp", 2, 2, 1.5
+    person.robot_step(1.5, decision=5)  # the model now prefers block 5: too late
+    assert 2 not in w.scene.remaining and 5 in w.scene.remaining
+    assert w.blocks_robot == 1 and w.robot == "carry"
+
+
+def test_at_the_ready_to_grasp_pose_the_robot_may_still_change_its_mind():
+    person = participant()
+    w = person.world
+    person.robot_step(0.0, decision=3)
+    assert w.robot == "approach" and w.robot_target == 3
+    person.robot_step(w.robot_at, decision=4)  # at the pose: a new decision counts
+    assert w.robot == "approach" and w.robot_target == 4 and w.conflicts == 0
+
+
+def test_going_for_the_block_the_person_is_reaching_for_is_one_conflict():
+    person = participant()
+    w = person.world
+    w.human, w.human_target, w.human_since, w.human_at = "reach", 3, 0.0, 9.0
+    person.robot_step(0.0, decision=3)
+    person.robot_step(w.robot_at, decision=3)  # at the pose, and the person still reaching
+    assert w.conflicts == 1 and w.robot == "grasp"
+    person.human_step(w.robot_at + 0.1)  # the person arrives during the robot's grasp: yields
+    assert w.conflicts == 1  # the same attempt counts once
+    assert w.human == "decide"
+    assert person.wait_for_robot > SessionSettings().human.wait_for_robot  # adapts
+
+
+def test_a_block_the_person_has_just_taken_is_a_conflict_for_the_robot_coming_for_it():
+    person = participant()
+    w = person.world
+    person.robot_step(0.0, decision=1)
+    w.scene.remaining.remove(1)  # the person took it meanwhile
+    person.robot_step(w.robot_at, decision=2)
+    assert w.conflicts == 1 and w.robot_target == 2
+
+
+def test_the_wizard_avoids_the_persons_block_only_after_seeing_the_reach():
+    person = participant("wizard")
+    w = person.world
+    w.human, w.human_target, w.human_since = "reach", 1, 10.0
+    rng = np.random.default_rng(0)
+    w.robot, w.robot_target = "pregrasp", 1
+    settings = WizardSettings(delay_s=0.5, lapse=0.0)
+    assert wizard_decision(w, 10.2, settings, rng) == 1  # not seen yet: confirms
+    assert wizard_decision(w, 10.6, settings, rng) not in (1,)  # seen: changes or waits
+
+
+def test_plans_counterbalance_the_condition_order():
+    people = plans(SessionSettings(participants=8), seed=3)
+    for experiment in ("exp1", "exp2"):
+        firsts = [p.conditions[0] for p in people if p.experiment == experiment]
+        assert len(set(firsts)) == 2 and firsts.count(firsts[0]) == 4
+
+
+@pytest.fixture(scope="module")
+def sessions():
+    return simulate_sessions(SessionSettings(participants=2), POLICY, LAYER, seed=1)
+
+
+def test_a_session_log_is_a_valid_hrc_input(sessions, tmp_path):
+    characters, samples, frames = sessions
+    path = tmp_path / "hrc_characters.csv"
+    characters.to_csv(path, index=False)
+    valid = read_validated(path, HRC_CHARACTERS_SCHEMA)
+    assert len(valid) == 2 * 2 * 2 * 8  # experiments x participants x sessions x characters
+    measures = objective_measures(valid)
+    assert set(measures["measure"]) == {"completion_time", "robot_task_share", "conflicts"}
+    assert (valid["blocks_robot"] <= valid["blocks_total"]).all()
+    assert {"hand_x", "robot_x", "model_with_layer"} <= set(samples.columns)
+    assert len(frames["t"]) > 10 and frames["condition"] == "negotiation"
+
+
+def test_the_same_seed_gives_the_same_sessions(sessions):
+    again, _, _ = simulate_sessions(SessionSettings(participants=2), POLICY, LAYER, seed=1)
+    pd.testing.assert_frame_equal(again, sessions[0])
