@@ -7,7 +7,8 @@ STAMP := $(VENV)/.installed
 CORES ?= 2
 # One line per finished job on the console (the logger plugin in
 # snakemake_logger_plugin_hrc_console/); Snakemake's full log stays in .snakemake/log/.
-SNAKEMAKE := $(BIN)/snakemake --cores $(CORES) --logger hrc-console
+# scripts/run-pipeline makes a killed run resume without manual steps.
+SNAKEMAKE := SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --cores $(CORES) --logger hrc-console
 
 .PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench bench-motion clean
 
@@ -30,7 +31,7 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint
 
 dry-run: $(STAMP)  ## the jobs a run would do now, and why
-	$(SNAKEMAKE) -n --configfile config/config.yaml
+	$(BIN)/snakemake --cores $(CORES) --logger hrc-console -n --configfile config/config.yaml
 
 ci-run: $(STAMP)  ## a real run on the small test config (an overlay of config/config.yaml)
 	$(SNAKEMAKE) --configfile config/test.yaml

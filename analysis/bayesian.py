@@ -53,7 +53,11 @@ def correlated_ttest(x: np.ndarray, y: np.ndarray, rope: float, runs: int = 1) -
     n / runs folds), with its posterior parameters."""
     x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
     mean, var, df = CorrelatedTTest.compute_statistics(x, y, runs)
-    p_below, p_rope, p_above = CorrelatedTTest.probs(x, y, rope=rope, runs=runs)
+    probabilities = CorrelatedTTest.probs(x, y, rope=rope, runs=runs)
+    if rope == 0:  # baycomp returns only the two tails when there is no ROPE
+        (p_below, p_above), p_rope = probabilities, 0.0
+    else:
+        p_below, p_rope, p_above = probabilities
     return RopeComparison(
         mean=float(mean),
         scale=float(np.sqrt(var)),

@@ -223,11 +223,18 @@ def conflict_proportions(
     frame = _conflict_counts(measures, experiment)
     first, second = frame.columns
     n1, n2 = int(frame[first].sum()), int(frame[second].sum())
-    rows, records = [], []
+    rows, records, undefined = [], [], []
     for category in frame.index:
-        test = difference_of_proportions(
-            int(frame.loc[category, first]), n1, int(frame.loc[category, second]), n2
-        )
+        counts = int(frame.loc[category, first]), int(frame.loc[category, second])
+        try:
+            test = difference_of_proportions(counts[0], n1, counts[1], n2)
+        except ValueError as err:  # a degenerate cell: n/a with the reason, not a crash
+            label = CONFLICT_LABELS.get(category, "more than two")
+            undefined.append(f"{label}: {err} ({counts[0]}/{n1} and {counts[1]}/{n2})")
+            rows.append(
+                {"Number of Conflicts": label, "z": "n/a", "p": "n/a", "p (two-sided)": "n/a"}
+            )
+            continue
         records += [(category, "z", test.z), (category, "p", test.p_upper)]
         rows.append(
             {
@@ -243,6 +250,8 @@ def conflict_proportions(
         f"with the share of {labels[second]} participants; p = P(Z > z), one-sided upper "
         "tail as the thesis prints; the two-sided p is 2 P(Z > |z|).",
     )
+    if undefined:
+        notes += ("Not computable (n/a): " + "; ".join(undefined) + ".",)
     return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
 
 

@@ -28,20 +28,17 @@ rule fit_policy:
     log:
         "logs/fit_policy_{model}_r{replicate}.log",
     shell:
-        STEP + " fit-policy --model {wildcards.model} --replicate {wildcards.replicate}"
+        "python -m pipeline fit-policy --model {wildcards.model} --replicate {wildcards.replicate}"
         " --fit-input {input.fit_input} --logs {params.logs} --seed {params.seed}"
         " --settings {params.settings:q} {params.start} --workers {threads}"
-        " --checkpoint {params.checkpoint} --out {output.fit} --replay {output.replay} " + LOGGED
+        " --checkpoint {params.checkpoint} --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule fit_negotiation:
     input:
         fit_input="results/motion/dyadic/fit_input.parquet",
         logs=motion_logs("dyadic"),
-        individual=lambda wildcards: (
-            f"results/chapter4/{NEGOTIATION_LAYERS[wildcards.layer].model}"
-            f"/r{wildcards.replicate}/fit.json"
-        ),
+        individual=lambda w: f"results/chapter4/{NEGOTIATION_LAYERS[w.layer].model}/r{w.replicate}/fit.json",
     output:
         fit="results/chapter4/negotiation_{layer}/r{replicate}/fit.json",
         replay="results/chapter4/negotiation_{layer}/r{replicate}/replay.parquet",
@@ -60,11 +57,11 @@ rule fit_negotiation:
     log:
         "logs/fit_negotiation_{layer}_r{replicate}.log",
     shell:
-        STEP + " fit-negotiation --layer {wildcards.layer} --replicate {wildcards.replicate}"
+        "python -m pipeline fit-negotiation --layer {wildcards.layer} --replicate {wildcards.replicate}"
         " --individual-fit {input.individual} --fit-input {input.fit_input}"
         " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
         " {params.start} --workers {threads} --checkpoint {params.checkpoint}"
-        " --out {output.fit} --replay {output.replay} " + LOGGED
+        " --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule chapter4_tables:
@@ -84,10 +81,10 @@ rule chapter4_tables:
     log:
         "logs/chapter4_tables.log",
     shell:
-        STEP + " chapter4-tables --fits {input.fits} --layers {input.layers}"
+        "python -m pipeline chapter4-tables --fits {input.fits} --layers {input.layers}"
         " --dyadic-logs {params.dyadic} --reported {input.reported}"
         " --data-label {params.label:q} --tables-dir reports/tables"
-        " --comparisons-dir reports/comparison " + LOGGED
+        " --comparisons-dir reports/comparison 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule chapter4_figures:
@@ -112,12 +109,12 @@ rule chapter4_figures:
     log:
         "logs/chapter4_figures.log",
     shell:
-        STEP + " chapter4-figures"
+        "python -m pipeline chapter4-figures"
         " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
         " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
-        " --data-label {params.label:q} --figures-dir reports/figures " + LOGGED
+        " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 # Parameter recovery: people who decide with a Distance DNF of known parameters, fitted.
@@ -135,8 +132,8 @@ rule recover:
     log:
         "logs/recover_set{set}.log",
     shell:
-        STEP + " recover --set {wildcards.set} --seed {params.seed} --settings {params.settings:q}"
-        " --workers {threads} --checkpoint {params.checkpoint} --out {output} " + LOGGED
+        "python -m pipeline recover --set {wildcards.set} --seed {params.seed} --settings {params.settings:q}"
+        " --workers {threads} --checkpoint {params.checkpoint} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule recovery_exhibits:
@@ -152,5 +149,5 @@ rule recovery_exhibits:
     log:
         "logs/recovery_exhibits.log",
     shell:
-        STEP + " recovery-exhibits --records {input} --data-label {params.label:q}"
-        " --tables-dir reports/tables --figures-dir reports/figures " + LOGGED
+        "python -m pipeline recovery-exhibits --records {input} --data-label {params.label:q}"
+        " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

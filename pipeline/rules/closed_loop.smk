@@ -23,10 +23,9 @@ rule closed_loop_sessions:
     log:
         "logs/closed_loop_sessions.log",
     shell:
-        STEP + " simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
+        "python -m pipeline simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
         " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer}"
-        " --characters {output.characters} --samples {output.samples} --frames {output.frames} "
-        + LOGGED
+        " --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 if CLOSED_LOOP_HRC:
@@ -44,8 +43,8 @@ if CLOSED_LOOP_HRC:
         log:
             "logs/closed_loop_input.log",
         shell:
-            STEP + " closed-loop-input --sessions {input.sessions} --calibrated {input.calibrated}"
-            " --out {output} " + LOGGED
+            "python -m pipeline closed-loop-input --sessions {input.sessions} --calibrated {input.calibrated}"
+            " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule closed_loop_exhibits:
@@ -67,7 +66,7 @@ rule closed_loop_exhibits:
     log:
         "logs/closed_loop_exhibits.log",
     shell:
-        STEP + " closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
+        "python -m pipeline closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
         " --reported {input.reported} --bayes {params.bayes:q} --power {params.power:q}"
         " --alpha {params.alpha} --seed {params.seed} --data-label {params.label:q}"
-        " --tables-dir reports/tables --figures-dir reports/figures " + LOGGED
+        " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

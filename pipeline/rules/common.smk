@@ -1,38 +1,25 @@
 # Shared names for the rules: where the inputs are, what each exhibit rule writes, how
 # outputs name their data source, and what each rule's code is (see pipeline/codebase.py).
+# Every rule's step runs as `python -m pipeline <step> ... 3>&2 2> {log}`: its stderr goes
+# to its log, fd 3 is the console, where long jobs draw progress (pipeline/progress.py).
 import json
-import os
-import shlex
-import sys
+from functools import partial
 from pathlib import Path
 
 import yaml
 
 from pipeline import registry
-from pipeline.codebase import fingerprint
+from pipeline import workflow as helpers
 from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
 from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS
 from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
 
-# Rules call `python` from the environment Snakemake runs in (or the rule's conda env with
-# --use-conda), not an absolute path: a moved checkout or another environment keeps the
-# rules' parameters, so nothing reruns for it.
-os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
-# Step loops run with one BLAS thread (a multi-threaded BLAS on the fields' small products
-# is many times slower on shared cores); parallelism comes from jobs and shards.
-for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_variable] = "1"  # also keeps the bytes of the outputs independent of the host
+helpers.prepare_job_environment()
 ENV = "../envs/pipeline.yaml"
 PROJECT = Path(workflow.basedir)
-STEP = "python -m pipeline"
-# A job's stderr goes to its log; fd 3 is the console, where long jobs draw progress.
-LOGGED = "3>&2 2> {log} || (cat {log} >&2; exit 1)"
-
-
-def code(cli_module):
-    """The fingerprint of the code a rule runs: its command-line module's imports."""
-    return fingerprint(PROJECT, f"pipeline.cli.{cli_module}")
+code = partial(helpers.code, PROJECT)
+outputs_of = helpers.outputs_of
 
 
 SEED = config["seed"]
@@ -69,11 +56,6 @@ if config["input"]["interviews"] == "synthetic":
 else:
     INTERVIEWS = config["input"]["interviews"]
 
-
-def outputs_of(entries):
-    return [path for e in entries.values() for path in registry.outputs(e)]
-
-
 TABLES = list(registry.generic_tables())
 FIGURES = list(registry.generic_figures())
 TABLE_OUTPUTS = outputs_of(registry.generic_tables())
@@ -88,12 +70,7 @@ DATASETS = {
     "measures": "results/hrc/participant_measures.csv",
     "car": "results/hrc/car_trials.csv",
 }
-
-
-def exhibit_data(wildcards):
-    """The dataset a generic table or figure is built from."""
-    name = wildcards.get("table") or wildcards.get("figure")
-    return DATASETS[registry.entry(name).get("dataset", "measures")]
+exhibit_data = partial(helpers.exhibit_data, DATASETS)
 
 
 wildcard_constraints:
@@ -111,11 +88,7 @@ else:
     MOTION_DIRS = config["input"]["motion"]
     MOTION_LABEL = " and ".join(f"{e} logs in {Path(d).name}" for e, d in MOTION_DIRS.items())
 
-
-def motion_logs(experiment):
-    return [f"{MOTION_DIRS[experiment]}/{t}.parquet" for t in MOTION_TABLES]
-
-
+motion_logs = partial(helpers.motion_logs, MOTION_DIRS)
 ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
 FIT_INPUTS = [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
 
@@ -133,23 +106,10 @@ CHAPTER4_SETTINGS = {
 REPLICATES = list(range(1, _CHAPTER4["replicates"] + 1))
 START_FILE = _CHAPTER4["start"]
 STARTS = yaml.safe_load(Path(START_FILE).read_text())["fits"] if START_FILE else {}
-
-
-def start_of(fit_id):
-    """The --start argument of a fit: its pinned parameters and their provenance."""
-    if fit_id not in STARTS:
-        return ""
-    return "--start " + shlex.quote(json.dumps({"source": START_FILE, **STARTS[fit_id]}))
-
-
-def fits_of(fit_ids, name="fit.json"):
-    return [f"results/chapter4/{f}/r{k}/{name}" for f in fit_ids for k in REPLICATES]
-
-
-FITS = fits_of([*INDIVIDUAL_MODELS, *(f"negotiation_{k}" for k in NEGOTIATION_LAYERS)])
-FITS += fits_of(
-    [*INDIVIDUAL_MODELS, *(f"negotiation_{k}" for k in NEGOTIATION_LAYERS)], "replay.parquet"
-)
+start_of = partial(helpers.start_argument, STARTS, START_FILE)
+fits_of = partial(helpers.fits_of, REPLICATES)
+ALL_FITS = [*INDIVIDUAL_MODELS, *(f"negotiation_{k}" for k in NEGOTIATION_LAYERS)]
+FITS = fits_of(ALL_FITS) + fits_of(ALL_FITS, "replay.parquet")
 
 # Parameter recovery (config chapter4.recovery, with the fits' grid and split).
 _RECOVERY = _CHAPTER4["recovery"]

@@ -21,9 +21,9 @@ if SYNTHETIC_HRC:
         log:
             "logs/synthetic_hrc.log",
         shell:
-            STEP + " synthesise-hrc --targets {input.targets} {params.orders}"
+            "python -m pipeline synthesise-hrc --targets {input.targets} {params.orders}"
             " --seed {params.seed} --n-participants {params.n} --correlation {params.rho}"
-            " --characters {output.characters} --questionnaire {output.questionnaire} " + LOGGED
+            " --characters {output.characters} --questionnaire {output.questionnaire} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 if config["input"]["interviews"] == "synthetic":
@@ -43,9 +43,8 @@ if config["input"]["interviews"] == "synthetic":
         log:
             "logs/synthetic_interviews.log",
         shell:
-            STEP + " synthesise-interviews --targets {input.targets} --seed {params.seed}"
-            " --n-participants {params.n} --agreement {params.agreement} --out {output} "
-            + LOGGED
+            "python -m pipeline synthesise-interviews --targets {input.targets} --seed {params.seed}"
+            " --n-participants {params.n} --agreement {params.agreement} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule hrc_measures:
@@ -62,5 +61,5 @@ rule hrc_measures:
     log:
         "logs/hrc_measures.log",
     shell:
-        STEP + " measures --characters {input.characters} --questionnaire {input.questionnaire}"
-        " --out {output.measures} --car-out {output.car} " + LOGGED
+        "python -m pipeline measures --characters {input.characters} --questionnaire {input.questionnaire}"
+        " --out {output.measures} --car-out {output.car} 3>&2 2> {log} || (cat {log} >&2; exit 1)"

@@ -20,9 +20,8 @@ if SYNTHETIC_MOTION:
         log:
             "logs/synthetic_motion_{experiment}.log",
         shell:
-            STEP + " synthesise-motion --experiment {wildcards.experiment}"
-            " --settings {params.settings:q} --seed {params.seed} --out-dir {params.out_dir} "
-            + LOGGED
+            "python -m pipeline synthesise-motion --experiment {wildcards.experiment}"
+            " --settings {params.settings:q} --seed {params.seed} --out-dir {params.out_dir} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule motion_fit_input:
@@ -39,8 +38,7 @@ rule motion_fit_input:
     log:
         "logs/motion_fit_input_{experiment}.log",
     shell:
-        STEP + " motion-fit-input --logs {params.logs} --factor {params.factor} --out {output} "
-        + LOGGED
+        "python -m pipeline motion-fit-input --logs {params.logs} --factor {params.factor} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule motion_summary:
@@ -57,8 +55,8 @@ rule motion_summary:
     log:
         "logs/motion_summary.log",
     shell:
-        STEP + " motion-summary {params.dirs} --data-label {params.label:q}"
-        " --tables-dir reports/tables " + LOGGED
+        "python -m pipeline motion-summary {params.dirs} --data-label {params.label:q}"
+        " --tables-dir reports/tables 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule motion_figure:
@@ -76,5 +74,5 @@ rule motion_figure:
     log:
         "logs/motion_figure_{condition}.log",
     shell:
-        STEP + " motion-figure {params.dirs} --condition {wildcards.condition}"
-        " --data-label {params.label:q} --figures-dir reports/figures " + LOGGED
+        "python -m pipeline motion-figure {params.dirs} --condition {wildcards.condition}"
+        " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

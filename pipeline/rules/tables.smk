@@ -27,10 +27,10 @@ rule table:
     log:
         "logs/tables/{table}.log",
     shell:
-        STEP + " table --id {wildcards.table} --data {input.data}"
+        "python -m pipeline table --id {wildcards.table} --data {input.data}"
         " --reported {input.reported} --alpha {params.alpha} --options {params.options:q}"
         " --data-label {params.label:q} {params.targets} {params.simulated} --prefix {params.prefix}"
-        " --comparison {output.comparison} " + LOGGED
+        " --comparison {output.comparison} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule figure:
@@ -48,8 +48,8 @@ rule figure:
     log:
         "logs/figures/{figure}.log",
     shell:
-        STEP + " figure --id {wildcards.figure} --data {input.data}"
-        " --data-label {params.label:q} --prefix {params.prefix} " + LOGGED
+        "python -m pipeline figure --id {wildcards.figure} --data {input.data}"
+        " --data-label {params.label:q} --prefix {params.prefix} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule ledger:
@@ -67,9 +67,8 @@ rule ledger:
     log:
         "logs/ledger.log",
     shell:
-        STEP + " ledger --reported {input.reported} --comparisons {input.comparisons}"
-        " --data-label {params.label:q} --csv {output.csv} --markdown {output.markdown} "
-        + LOGGED
+        "python -m pipeline ledger --reported {input.reported} --comparisons {input.comparisons}"
+        " --data-label {params.label:q} --csv {output.csv} --markdown {output.markdown} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule report:
@@ -90,10 +89,10 @@ rule report:
     log:
         "logs/report.log",
     shell:
-        STEP + " report --tables-dir reports/tables --figures-dir reports/figures"
+        "python -m pipeline report --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison --ledger {input.ledger} --config {params.config:q}"
         " --inputs {input.data} --data-label {params.label:q} {params.synthetic}"
-        " --out {output} " + LOGGED
+        " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule manifest:
@@ -114,4 +113,4 @@ rule manifest:
     log:
         "logs/manifest.log",
     shell:
-        STEP + " manifest {input} --out {output} " + LOGGED
+        "python -m pipeline manifest {input} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"

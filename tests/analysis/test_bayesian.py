@@ -37,3 +37,13 @@ def test_normalisations(pair):
     np.testing.assert_allclose(fx, x / 2)
     with pytest.raises(ValueError, match="divisor"):
         normalise(x, y, "fixed")
+
+
+def test_a_rope_of_zero_leaves_the_two_tails_of_the_student_t_posterior():
+    x = np.array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    y = x + np.array([0.1, 0.3, -0.1, 0.2, 0.4, 0.0])
+    result = correlated_ttest(x, y, rope=0.0)
+    posterior = stats.t(df=result.df, loc=result.mean, scale=result.scale)
+    assert result.p_rope == 0.0
+    assert result.p_below == pytest.approx(posterior.cdf(0.0), rel=1e-9)
+    assert result.p_below + result.p_above == pytest.approx(1.0)

@@ -230,3 +230,16 @@ def test_car_mixed_model_equals_statsmodels(data):
     values = built.values.set_index(["row", "column"])["value"]
     assert values[("completion_time", "wizard_effect")] == pytest.approx(ref.params["wizard"])
     assert values[("completion_time", "position_slope")] == pytest.approx(ref.params["trial"])
+
+
+def test_a_degenerate_proportion_is_na_with_its_reason_not_a_crash(measures):
+    """Nobody without a conflict in either condition: that row's z is undefined."""
+    data = measures.copy()
+    conflicts = (data["experiment"] == "exp2") & (data["measure"] == "conflicts")
+    data.loc[conflicts, "value"] = data.loc[conflicts, "value"].clip(lower=1)
+    built = build(registry.entry("table_5_13"), {"measures": data}, alpha=0.05)
+    row = built.display.set_index("Number of Conflicts").loc["no conflicts"]
+    assert row["z"] == "n/a"
+    assert any("pooled proportion is 0 or 1" in note for note in built.notes)
+    assert "no_conflicts" not in set(built.values["row"])
+    assert (built.display["z"] != "n/a").sum() >= 1  # the other rows are still computed

@@ -1,0 +1,59 @@
+"""Helpers of the Snakefile's rules (kept here, not in the .smk files, as Snakemake's
+linter asks): the jobs' environment, code fingerprints, exhibit outputs, input paths."""
+
+from __future__ import annotations
+
+import json
+import os
+import shlex
+import sys
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+
+from pipeline import registry
+from pipeline.codebase import fingerprint
+from pipeline.ingest.motion import TABLES as MOTION_TABLES
+
+
+def prepare_job_environment() -> None:
+    """Rules call `python` from the environment Snakemake runs in (or a rule's conda env
+    with --use-conda), not an absolute path: a moved checkout or another environment keeps
+    the rules' parameters, so nothing reruns for it. Step loops run with one BLAS thread (a
+    multi-threaded BLAS on the fields' small products is many times slower on shared cores;
+    parallelism comes from jobs and shards), which also keeps outputs' bytes host-independent."""
+    os.environ["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), os.environ["PATH"]])
+    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ[variable] = "1"
+
+
+def code(project: Path | str, cli_module: str) -> str:
+    """The fingerprint of the code a rule runs: its command-line module's imports."""
+    return fingerprint(project, f"pipeline.cli.{cli_module}")
+
+
+def outputs_of(entries: Mapping[str, Mapping]) -> list[str]:
+    """Every file the rules write for these registry entries."""
+    return [path for e in entries.values() for path in registry.outputs(e)]
+
+
+def exhibit_data(datasets: Mapping[str, str], wildcards) -> str:
+    """The dataset a generic table or figure is built from (an input function)."""
+    name = wildcards.get("table") or wildcards.get("figure")
+    return datasets[registry.entry(name).get("dataset", "measures")]
+
+
+def motion_logs(directories: Mapping[str, str], experiment: str) -> list[str]:
+    """The four Parquet tables of one experiment's motion logs."""
+    return [f"{directories[experiment]}/{t}.parquet" for t in MOTION_TABLES]
+
+
+def fits_of(replicates: Iterable[int], fit_ids: Iterable[str], name: str = "fit.json") -> list[str]:
+    """Every replicate's result file of the given fits."""
+    return [f"results/chapter4/{f}/r{k}/{name}" for f in fit_ids for k in replicates]
+
+
+def start_argument(starts: Mapping[str, Mapping], source: str | None, fit_id: str) -> str:
+    """The --start argument of a fit: its pinned parameters and their provenance."""
+    if fit_id not in starts:
+        return ""
+    return "--start " + shlex.quote(json.dumps({"source": source, **starts[fit_id]}))
