@@ -69,7 +69,7 @@ chapter4:
 closed_loop:
   participants: 40                     # per experiment, as in Section 5.5
   human: {adherence: 0.9, wait_for_robot: 0.2, adapt_step: 0.15, notice_robot: 0.5, reset_s: 5.0}
-  robot: {ready_xy: [-0.25, 0.28], speed_m_s: 0.25, min_move_s: 0.6, grasp_s: 1.5, place_s: 1.2, wait_s: 1.0}
+  robot: {ready_xy: [-0.25, 0.28], speed_m_s: 0.15, min_move_s: 1.0, grasp_s: 2.5, place_s: 2.0, wait_s: 1.0}
   wizard: {delay_s: 0.5, lapse: 0.05}
   power: {resamples: 400, n_grid: [10, 20, 40, 80, 160]}
 

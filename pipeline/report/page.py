@@ -90,11 +90,12 @@ def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
         f"</strong> {text}</figcaption></figure>",
         "notes": [],
         "compared": None,
+        "numbers": "",
         "target": f"reports/figures/{entry['id']}.{fmt}",
     }
 
 
-def _table_item(markdown_path: Path, compared: str) -> dict:
+def _table_item(markdown_path: Path, compared: str, numbers: str = "") -> dict:
     """A rendered table: its CSV, the caption and notes of its Markdown (which name its data
     source), and what the ledger found for it."""
     frame = pd.read_csv(markdown_path.with_suffix(".csv"), dtype=str, keep_default_na=False)
@@ -106,6 +107,7 @@ def _table_item(markdown_path: Path, compared: str) -> dict:
         "html": _html_table(frame, f"<strong>{html.escape(label)}:</strong> {html.escape(text)}"),
         "notes": _notes(markdown_path),
         "compared": compared,
+        "numbers": numbers,
         "target": f"reports/tables/{markdown_path.stem}.md",
     }
 
@@ -131,11 +133,23 @@ def _commit(project: Path) -> str:
     return head + (" (with uncommitted changes)" if dirty.strip() else "")
 
 
-def _compared(comparisons_dir: Path, entry: dict) -> str:
+COMPARED_COLUMNS = ["row", "column", "printed", "recomputed", "difference", "verdict", "kind"]
+
+
+def _compared(comparisons_dir: Path, entry: dict) -> tuple[str, str]:
+    """What the comparison found for a table: the counts per verdict, and every printed
+    number beside the recomputed one with its verdict and kind (an HTML table)."""
     if not registry.compared(entry):
-        return "none (nothing printed to compare)"
-    counts = pd.read_csv(comparisons_dir / f"{entry['id']}.csv")["verdict"].value_counts()
-    return ", ".join(f"{n} {v}" for v, n in counts.items()) or "none"
+        return "none (nothing printed to compare)", ""
+    frame = pd.read_csv(comparisons_dir / f"{entry['id']}.csv", dtype={"printed": str})
+    counts = frame["verdict"].value_counts()
+    if frame.empty:
+        return "none", ""
+    shown = frame[COMPARED_COLUMNS].assign(
+        recomputed=frame["recomputed"].map(lambda v: "" if pd.isna(v) else f"{v:.6g}"),
+        difference=frame["difference"].map(lambda v: "" if pd.isna(v) else f"{v:+.3g}"),
+    )
+    return ", ".join(f"{n} {v}" for v, n in counts.items()), _html_table(shown)
 
 
 def build(
@@ -158,7 +172,8 @@ def build(
         tables = [e for e in registry.tables().values() if e["chapter"] == key]
         items = [_figure_item(e, figures_dir, data_label) for e in figures]
         items += [
-            _table_item(tables_dir / f"{e['id']}.md", _compared(comparisons_dir, e)) for e in tables
+            _table_item(tables_dir / f"{e['id']}.md", *_compared(comparisons_dir, e))
+            for e in tables
         ]
         if items:
             chapters.append({"name": name, "tables": items})

@@ -21,10 +21,10 @@ class RobotSettings:
     """The arm's kinematics and its decision loop (all assumptions)."""
 
     ready_xy: tuple[float, float] = (-0.25, 0.28)  # m: above the block line, robot's side
-    speed_m_s: float = 0.25  # mean Cartesian speed of a move
-    min_move_s: float = 0.6  # the shortest move (accelerate, settle)
-    grasp_s: float = 1.5  # descend, close the gripper, lift
-    place_s: float = 1.2  # descend, open, lift
+    speed_m_s: float = 0.15  # mean Cartesian speed of a move (a cautious collaborative arm)
+    min_move_s: float = 1.0  # the shortest move (accelerate, settle)
+    grasp_s: float = 2.5  # descend, close the gripper, lift
+    place_s: float = 2.0  # descend, open, lift
     wait_s: float = 1.0  # a waiting decision is read again after this (Section 5.3)
 
 

@@ -64,7 +64,7 @@ class HumanSettings:
     """The person beside the robot (assumptions, in the config's closed_loop.human)."""
 
     adherence: float = 0.9  # chance of the nearest block of the current colour
-    wait_for_robot: float = 0.2  # chance of waiting for the robot's action to end first
+    wait_for_robot: float = 0.2  # chance of waiting while the robot goes for a block
     adapt_step: float = 0.15  # added to that chance after each conflict
     notice_robot: float = 0.5  # chance of seeing which block the approaching robot goes for
     reset_s: float = 5.0  # the experimenter resets the blocks (not in the completion time)
@@ -214,8 +214,8 @@ class _Participant:
     def human_step(self, t: float) -> None:
         w = self.world
         if w.human == "decide":
-            robot_busy = w.robot not in ("ready",)
-            if robot_busy and self.rng.random() < self.wait_for_robot:
+            robot_going = w.robot in ("approach", "grasp")  # for a block: the robot's turn
+            if robot_going and self.rng.random() < self.wait_for_robot:
                 w.human_at = t + 0.5  # take turns: look again in a moment
                 return
             avoid = {w.grasping} - {None}
@@ -273,8 +273,10 @@ class _Participant:
             w.robot_at = w.arm.move_to(t, w.scene.position(valid))
         elif w.robot in ("approach", "pregrasp"):  # at the ready-to-grasp pose: decide again
             target = w.robot_target
+            arriving = w.robot == "approach"  # (not a wait that has already given way)
             if target not in w.scene.remaining:
-                self.conflict()  # the person has just picked it
+                if arriving:
+                    self.conflict()  # the person has just picked the block the robot came for
             elif w.human == "reach" and w.human_target == target and valid == target:
                 self.conflict()  # the person is about to pick it, and the robot goes on
             if valid is None:

@@ -4,7 +4,8 @@ A person who sees the table (the overhead camera) and commands the robot at the 
 moments the model does: at the ready position, then within a second at the ready-to-grasp
 pose (confirm, change, or wait; a wait is decided again each second). The wizard follows
 the colour order, avoids the block the participant is reaching for as soon as it has seen
-the reach (after its reaction delay), and otherwise takes the block of the current colour
+the reach (after its reaction delay), leaves the participant the block nearest their hand
+when the colour has more than one, and otherwise takes the block of the current colour
 nearest the robot's gripper. Its two parameters are assumptions in the config
 (closed_loop.wizard): the reaction delay, and the share of decisions that miss the
 participant's reach.
@@ -40,6 +41,11 @@ def wizard_decision(world, t: float, settings: WizardSettings, rng: np.random.Ge
         else None
     )
     options = [b for b in current_colour_blocks(remaining, remaining) if b != seen]
+    if len(options) > 1 and seen is None:  # leave the participant the block nearest them
+        hand = world.hand.xy(t - settings.delay_s)
+        options.remove(
+            min(options, key=lambda b: float(np.hypot(*(world.scene.position(b) - hand))))
+        )
     if not options:
         return NO_BLOCK
     if world.robot_target in options:  # confirm the block the robot is above
