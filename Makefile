@@ -10,7 +10,8 @@ CORES ?= 2
 # scripts/run-pipeline makes a killed run resume without manual steps.
 SNAKEMAKE := SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --cores $(CORES) --logger hrc-console
 
-.PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench bench-motion clean
+.PHONY: reproduce test env lint dry-run ci-run check-reproducible jb-table bench bench-motion \
+  bench-fits bench-sessions clean
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
@@ -55,6 +56,13 @@ bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA por
 bench-motion: $(STAMP)  ## time, memory and disk size of the full synthetic motion cohort
 	$(BIN)/python -m benchmarks.bench_motion_cohort
 
+bench-fits: $(STAMP)  ## scoring a population (policy, layer); the GA beside CMA-ES at equal evaluations
+	$(BIN)/python -m benchmarks.bench_policy_fit
+	$(BIN)/python -m benchmarks.bench_optimisers
+
+bench-sessions: $(STAMP)  ## closed-loop sessions batched against one at a time
+	$(BIN)/python -m benchmarks.bench_sessions
+
 clean:  ## remove generated outputs (not the environment)
 	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/ledger.md \
-	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic
+	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop
