@@ -28,11 +28,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from dnf_core.architecture import Architecture
-from dnf_core.elements import MixtureKernel, ModulatedField, ScheduledInput
+from dnf_core.elements import ModulatedField, ScheduledInput
 from dnf_core.policies import (
     NO_BLOCK,
     Scenes,
     StimulusSettings,
+    mixture_kernel,
     policy_activation,
     read_decisions,
 )
@@ -107,19 +108,6 @@ def layer_inputs(
     )
 
 
-def _kernel(name: str, shape, params) -> MixtureKernel:
-    return MixtureKernel(
-        name=name,
-        shape=shape,
-        c_e=params["c_e"],
-        s_e=params["s_e"],
-        c_i=params["c_i"],
-        s_i=params["s_i"],
-        c_gi=params["c_gi"],
-        circular=False,
-    )
-
-
 def layer(params: dict[str, np.ndarray], inputs: LayerInputs, clock: list[int]) -> Architecture:
     """The two negotiation fields on the recorded policy activations, coupled both ways.
     clock[0] is the step the recorded activations are read at (the replay advances it)."""
@@ -140,8 +128,8 @@ def layer_architecture(params: dict[str, np.ndarray], shape, own, partner) -> Ar
         ScheduledInput(name="partner_policy", shape=shape, values=partner),
         ModulatedField(name="own", shape=shape, tau=params["tau"], beta=params["beta"]),
         ModulatedField(name="partner", shape=shape, tau=params["tau"], beta=params["beta"]),
-        _kernel("partner_to_own", shape, params),
-        _kernel("own_to_partner", shape, params),
+        mixture_kernel("partner_to_own", shape, params),
+        mixture_kernel("own_to_partner", shape, params),
     ]
     links = [
         ("own_policy", "own"),  # a modulated field's first input is its base

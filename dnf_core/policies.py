@@ -129,7 +129,8 @@ def _wrist_stimulus(name, wrists, params, scenes, clock, stimuli) -> GaussStimul
     )
 
 
-def _kernel(name: str, shape, params) -> MixtureKernel:
+def mixture_kernel(name: str, shape, params) -> MixtureKernel:
+    """Eq 4.2's kernel with the parameter sets' c_e, s_e, c_i, s_i, c_gi, zero-padded borders."""
     return MixtureKernel(
         name=name,
         shape=shape,
@@ -168,7 +169,7 @@ def table_field(
         NeuralField(
             name="u", shape=scenes.shape, tau=params["tau"], h=params["h"], beta=params["beta"]
         ),
-        _kernel("lateral", scenes.shape, params),
+        mixture_kernel("lateral", scenes.shape, params),
     ]
     links = [("blocks", "u"), ("wrist", "u"), ("u", "lateral"), ("lateral", "u")]
     return Architecture.from_links(elements, links)
@@ -272,19 +273,10 @@ def record_activation(
     scenes: Scenes,
     samples: list[int],
     substeps: int = 1,
-    stimuli: StimulusSettings = StimulusSettings(),
+    stimuli: StimulusSettings | None = None,
 ) -> np.ndarray:
     """Activation of the field after each of the given samples, in increasing order, for
     the first parameter set: (len(samples), T, *shape). For figures."""
     samples = sorted(set(samples))
-    params = {k: v[:1] for k, v in _as_sets(params).items()}
-    clock = SampleClock()
-    sim = Simulation(table_field(params, scenes, clock, stimuli), n_trials=scenes.n_trials)
-    frames = []
-    for sample in range(max(samples) + 1):
-        clock.sample = sample
-        for _ in range(substeps):
-            sim.step()
-        if sample in samples:
-            frames.append(sim.get("u", "activation")[0].copy())
-    return np.stack(frames)
+    steps = policy_activation(params, scenes, substeps, stimuli or StimulusSettings())
+    return np.moveaxis(steps[:, [(s + 1) * substeps - 1 for s in samples]], 1, 0)
