@@ -213,3 +213,17 @@ def test_a_moved_checkout_plans_nothing(built_checkout, tmp_path):
     moved.parent.mkdir()
     built_checkout.rename(moved)
     assert _planned(moved) == set()
+
+
+def test_the_closed_loop_source_builds_a_table_from_the_sessions(workdir):
+    (workdir / "config" / "closed.yaml").write_text("input:\n  hrc: closed_loop\n")
+    result = snakemake(
+        workdir, "-n", "-p", "reports/tables/table_A_1.md", "--configfile", "config/closed.yaml"
+    )
+    assert result.returncode == 0, result.stdout
+    counts = job_counts(result.stdout)
+    assert counts["closed_loop_sessions"] == 1 and counts["closed_loop_input"] == 1
+    assert counts["fit_policy"] == 1 and counts["fit_negotiation"] == 1  # the robot's models
+    assert counts["synthetic_hrc"] == 1  # questionnaires and the car task stay calibrated
+    assert "data/raw/closed_loop/hrc_characters.csv" in result.stdout
+    assert "--simulated exp1 exp2" in result.stdout  # their objective numbers are data
