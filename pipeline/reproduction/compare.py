@@ -82,9 +82,7 @@ def compare(
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
 
 
-def calibrated_rows(
-    targets: Mapping, table: str, simulated: tuple[str, ...] = ()
-) -> set[str]:
+def calibrated_rows(targets: Mapping, table: str, simulated: tuple[str, ...] = ()) -> set[str]:
     """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
     reproduces by construction: the keys of target entries that name that table (or list
     it among their whole_tables). `targets` is the synthetic calibration targets file;

@@ -30,7 +30,7 @@ are data, not calibration.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -125,7 +125,7 @@ def plans(settings: SessionSettings, seed: int) -> list[Plan]:
 
 
 @dataclass
-class _World:
+class World:
     """One character being built: blocks, segments, the person's hand, the robot's arm."""
 
     condition: str
@@ -147,10 +147,9 @@ class _World:
     robot_target: int | None = None
     grasping: int | None = None  # the block of a grasp in progress (committed)
     attempt_counted: bool = False
-    log: list = field(default_factory=list)
 
 
-class _Participant:
+class Participant:
     """One participant's two sessions, a character at a time."""
 
     def __init__(self, plan: Plan, settings: SessionSettings, rng: np.random.Generator):
@@ -162,17 +161,17 @@ class _Participant:
         )
         self.wait_for_robot = settings.human.wait_for_robot
         self.records: list[dict] = []
-        self.world: _World | None = None
+        self.world: World | None = None
         self.done = False
 
     def latency(self) -> float:
         return float(self.rng.gamma(6.0, self.s.motion.latency_s / 6.0))
 
-    def start(self, t: float) -> _World:
+    def start(self, t: float) -> World:
         character = self.plan.characters[self.session][self.index]
         xy = self.plan.layouts[self.session][self.index]
         hand = Hand(rest_xy("p1", self.plan.handedness), self.speed, self.rng, self.s.motion)
-        self.world = _World(
+        self.world = World(
             self.plan.conditions[self.session],
             character,
             Scene(xy, list(BLOCK_IDS)),
@@ -322,7 +321,7 @@ def simulate_sessions(
     the fields, hand, gripper and blocks of its first character at every step. `only`
     restricts the run to some participants (each keeps its own plan and random stream)."""
     people = [
-        _Participant(p, settings, np.random.default_rng(np.random.SeedSequence([seed, 60, k])))
+        Participant(p, settings, np.random.default_rng(np.random.SeedSequence([seed, 60, k])))
         for k, p in enumerate(plans(settings, seed))
         if only is None or p.participant in only
     ]

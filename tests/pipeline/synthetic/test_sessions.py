@@ -8,9 +8,9 @@ import pytest
 from pipeline.ingest.hrc import HRC_CHARACTERS_SCHEMA, read_validated
 from pipeline.measures.hrc import objective_measures
 from pipeline.synthetic.sessions import (
+    Participant,
     Plan,
     SessionSettings,
-    _Participant,
     plans,
     simulate_sessions,
 )
@@ -22,12 +22,12 @@ POLICY = dict(tau=3, h=-4, c_e=15, s_e=2, c_i=5, s_i=6, beta=4, c_gi=-0.05, s_w=
 LAYER = dict(tau=2, beta=4, c_e=0, s_e=1, c_i=30, s_i=1.5, c_gi=0.0)
 
 
-def participant(condition="negotiation") -> _Participant:
+def participant(condition="negotiation") -> Participant:
     layout = initial_layout(0, np.arange(7))
     plan = Plan(
         "exp1", "p", (condition, "no_negotiation"), [["H"], ["H"]], [[layout], [layout]], "right"
     )
-    person = _Participant(plan, SessionSettings(participants=2), np.random.default_rng(0))
+    person = Participant(plan, SessionSettings(participants=2), np.random.default_rng(0))
     person.start(0.0)
     return person
 
