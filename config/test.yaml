@@ -14,6 +14,9 @@ bayes_estimation:
   tune: 300
 
 chapter4:
+  replicates: 2
+  profiles:
+    quick: {population: 12, max_generations: 2}
   recovery:
     sets: 2
     participants: 4
