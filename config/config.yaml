@@ -60,7 +60,7 @@ chapter4:
     sensory_noise_m: 0.01              # SD of the wrist position a person's field senses
     spread: 0.3
     reference: {tau: 8, h: -3, c_e: 25, s_e: 3, c_i: 20, s_i: 8, beta: 3, c_gi: -0.1, s_w: 4}
-    profile: {optimizer: ga, population: 40, max_generations: 12, stall_generations: 50}
+    profile: {optimizer: ga, population: 32, max_generations: 10, stall_generations: 50}
 
 # Closed-loop HRC sessions (Chapter 5): the fitted architecture acts as the robot (the
 # Colour and Distance integrator and its negotiation layer, replicate 1), beside a

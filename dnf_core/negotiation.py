@@ -187,6 +187,24 @@ def record_layer(
     return np.stack(frames)
 
 
+def policy_decisions(inputs: LayerInputs) -> tuple[np.ndarray, np.ndarray]:
+    """The decisions of the policy fields under the layer, read off their recorded
+    activations (the individual models alone: the layer with no coupling), (T, S) each:
+    the agent's own, and its simulation of the partner."""
+    ends = slice(inputs.substeps - 1, None, inputs.substeps)  # after each sample's last step
+    present = inputs.present
+    return tuple(
+        np.moveaxis(
+            read_decisions(
+                np.moveaxis(field[:, ends], 1, 0), inputs.blocks, np.moveaxis(present, 1, 0)
+            ),
+            0,
+            1,
+        )
+        for field in (inputs.own, inputs.partner)
+    )
+
+
 def layer_error(params: dict[str, np.ndarray], inputs: LayerInputs, buckets: int = 4) -> np.ndarray:
     """Eq 4.5's error of the own decisions per parameter set, replaying rows of similar
     length together."""

@@ -17,7 +17,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, layer_inputs, replay_layer
+from dnf_core.negotiation import (
+    NEGOTIATION_PARAMETERS,
+    layer_error,
+    layer_inputs,
+    policy_decisions,
+    replay_layer,
+)
 from dnf_core.policies import PARAMETERS, Scenes, replay, replay_error
 from pipeline.chapter4.fit import (
     BOUNDS,
@@ -243,16 +249,14 @@ def fit_negotiation_layer(
     result.training_trials = trained_on
     everything = layer_inputs(policy, job.scenes, settings.substeps)
     own, partner = (p[0] for p in replay_layer(result.parameter_arrays(), everything))
-    alone = replay(policy, job.scenes, settings.substeps)[0]
+    alone, partner_alone = policy_decisions(everything)  # the policies under the layer
     seen_by_partner = job.scenes.as_seen_by_partner()
     result.accuracy = {
         "with": job.score(own),
         "without": job.score(alone),
         "nearest_block": job.score(nearest_block(job.scenes)),
         "partner_with": job.score(partner, seen_by_partner),
-        "partner_without": job.score(
-            replay(policy, seen_by_partner, settings.substeps)[0], seen_by_partner
-        ),
+        "partner_without": job.score(partner_alone, seen_by_partner),
     }
     result.per_dyad = per_group_accuracy(own, job.scenes, job.index).round(6).to_dict()
     return result, replay_frame(own, job)

@@ -16,6 +16,7 @@ from pipeline.io import atomic_path  # noqa: E402
 from pipeline.task_geometry import BLOCK_IDS, BLOCK_SIZE_M, COLOUR_OF_BLOCK, TABLE_SIZE_M  # noqa: E402
 
 EXTENT = (-TABLE_SIZE_M[0] / 2, TABLE_SIZE_M[0] / 2, -TABLE_SIZE_M[1] / 2, TABLE_SIZE_M[1] / 2)
+MAX_FRAMES = 80  # an animation shows at most this many steps (evenly spaced)
 PANELS = (
     ("own_layer", "robot's own negotiation field"),
     ("partner_layer", "its simulation of the person (partner field)"),
@@ -65,8 +66,9 @@ def busiest_moment(frames: dict) -> int:
     return int(np.argmax(np.where(targeted, speed, -1.0)))
 
 
-def animate_session(frames: dict, path, fps: int = 6) -> None:
-    """A GIF of the robot's two negotiation fields over the recorded character."""
+def animate_session(frames: dict, path, fps: int = 4) -> None:
+    """A GIF of the robot's two negotiation fields over the recorded character (at most
+    MAX_FRAMES frames, evenly spaced)."""
     fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), layout="constrained")
 
     def draw(k):
@@ -74,7 +76,8 @@ def animate_session(frames: dict, path, fps: int = 6) -> None:
             ax.clear()
             _draw(ax, frames, k, field, title)
 
-    movie = animation.FuncAnimation(fig, draw, frames=len(frames["t"]), interval=1000 / fps)
+    shown = range(0, len(frames["t"]), -(-len(frames["t"]) // MAX_FRAMES))
+    movie = animation.FuncAnimation(fig, draw, frames=shown, interval=1000 / fps)
     with atomic_path(path) as tmp:
         movie.save(tmp, writer=animation.PillowWriter(fps=fps))
     plt.close(fig)

@@ -74,6 +74,19 @@ def test_with_the_coupling_off_the_layer_makes_the_policys_decisions_exactly():
         )
 
 
+def test_the_policies_decisions_read_off_the_recorded_activations_are_the_replays():
+    from dnf_core.negotiation import policy_decisions
+
+    rng = np.random.default_rng(2)
+    own = [reach(rng.uniform([0, 0], [19, 29]), BLOCKS[k % 3], 30, 8 + 3 * k) for k in range(4)]
+    scenes = dyad(own, own[::-1])
+    alone, partner = policy_decisions(inputs(scenes))
+    assert (alone != NO_BLOCK).any()
+    np.testing.assert_array_equal(alone, replay(POLICY, scenes)[0])
+    seen = dataclasses.replace(scenes, wrist=scenes.partner_wrist)
+    np.testing.assert_array_equal(partner, replay(POLICY, seen)[0])
+
+
 # Local inhibition between the two negotiation fields, nothing global.
 INHIBIT = dict(tau=[2.0], beta=[4.0], c_e=[0.0], s_e=[1.0], c_i=[30.0], s_i=[1.5], c_gi=[0.0])
 
