@@ -44,6 +44,7 @@ chapter4:
     thesis: {optimizer: ga, population: 200, max_generations: 1000, stall_generations: 50}
     cmaes: {optimizer: cmaes, evaluations: 20000, population: 16, sigma0: 0.25, stall_generations: 50}
   replicates: 3                        # seeded fits of every model, for the spread over seeds
+  threads: 1                           # threads a fit scores its population on (2 for long fits)
   start: config/chapter4_start.yaml    # pinned starting parameters (with provenance), or null
   grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
   train_share: 0.667                   # Section 4.6: two thirds of the participants train

@@ -4,3 +4,4 @@
 chapter4:
   profile: thesis
   start: null
+  threads: 2

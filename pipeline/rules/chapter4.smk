@@ -22,7 +22,7 @@ rule fit_policy:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(wildcards.model),
         code=code("fit"),
-    threads: 2
+    threads: config["chapter4"]["threads"]
     conda:
         ENV
     log:
@@ -51,7 +51,7 @@ rule fit_negotiation:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(f"negotiation_{wildcards.layer}"),
         code=code("fit"),
-    threads: 2
+    threads: config["chapter4"]["threads"]
     conda:
         ENV
     log:
@@ -126,7 +126,7 @@ rule recover:
         settings=json.dumps(RECOVERY_SETTINGS, sort_keys=True),
         checkpoint=lambda wildcards: f"results/chapter4/recovery/set{wildcards.set}.checkpoint.pkl",
         code=code("recovery"),
-    threads: 2
+    threads: config["chapter4"]["threads"]
     conda:
         ENV
     log:
