@@ -326,7 +326,9 @@ def simulate_sessions(
         if only is None or p.participant in only
     ]
     if record is None:
-        record = next(p.plan.participant for p in people if p.plan.conditions[0] == "negotiation")
+        record = next(
+            (p.plan.participant for p in people if p.plan.conditions[0] == "negotiation"), None
+        )
     grid = Grid(settings.grid_cell_m)
     n = len(people)
     starts = [p.start(0.0) for p in people]
