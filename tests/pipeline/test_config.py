@@ -72,12 +72,13 @@ def test_unknown_key_is_named(good):
         config.validate(bad, "my.yaml")
 
 
-def test_the_thesis_overlay_over_the_default_is_valid_and_selects_the_thesis_budget(root, good):
-    overlay = yaml.safe_load((root / "config" / "thesis_profile.yaml").read_text())
-    merged = copy.deepcopy(good)
-    merged["chapter4"].update(overlay["chapter4"])
-    config.validate(merged, "merged")
-    assert merged["chapter4"]["profiles"][merged["chapter4"]["profile"]]["population"] == 200
+def test_the_thesis_overlay_over_the_default_selects_the_thesis_budget_from_the_box(root):
+    merged = config.load(root / "config" / "config.yaml", root / "config" / "thesis_profile.yaml")
+    section = merged["chapter4"]
+    assert section["profiles"][section["profile"]]["population"] == 200
+    assert section["start"] is None  # fitted from the search box, as the thesis did
+    assert section["recovery"]["profile"]["population"] == 200
+    assert section["recovery"]["profile"]["optimizer"] == "ga"  # kept from the default
 
 
 def test_an_undefined_ga_profile_is_named(good):
