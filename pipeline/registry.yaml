@@ -154,7 +154,7 @@ tables:
     caption: "Monte Carlo power of the Chapter 5 tests on the simulated population, at the thesis's n = 40 and beside it, and the n needed for 80% power."
   - id: table_rope_sensitivity
     chapter: "5"
-    rule: closed_loop_exhibits
+    rule: rope_sensitivity
     label: "Closed-loop sessions: ROPE sensitivity"
     reported: "none"
     caption: "How the Bayesian 'similar' verdict of model vs wizard depends on the ROPE: the probability of a negligible difference at the configured ROPE, and the ROPE from which similarity is automatic for the sessions' spread."
@@ -496,7 +496,7 @@ figures:
     caption: "Bar graph for the Godspeed questionnaire. Mean value of all categories for the second experiment. Error bars are +-1 SEM (Standard Error of Mean)."
   - id: fig_rope_sensitivity
     chapter: "5"
-    rule: closed_loop_exhibits
+    rule: rope_sensitivity
     label: "Closed-loop sessions: ROPE sensitivity"
     caption: "P(difference is negligible) of model vs wizard as the ROPE widens, per objective measure; dots: the configured ROPE; dashed: 0.95."
   - id: fig_session

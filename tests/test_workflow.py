@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from pipeline import registry
+from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import write_parquet
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from tests.conftest import ROOT
@@ -60,7 +61,11 @@ def test_dry_run_lists_every_table(workdir):
     assert counts["manifest"] == 1
     assert counts["synthetic_motion"] == 2 and counts["motion_fit_input"] == 2
     assert counts["motion_summary"] == 1 and counts["motion_figure"] == 4
-    assert counts["fit_policy"] == 2 and counts["fit_negotiation"] == 3
+    replicates = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["chapter4"][
+        "replicates"
+    ]
+    assert counts["fit_policy"] == len(INDIVIDUAL_MODELS) * replicates
+    assert counts["fit_negotiation"] == len(NEGOTIATION_LAYERS) * replicates
     assert counts["chapter4_tables"] == 1 and counts["chapter4_figures"] == 1
     assert counts["total"] == sum(v for k, v in counts.items() if k != "total")
 
@@ -172,7 +177,7 @@ def built_checkout(tmp_path):
         path = project / line.split("\t")[0]
         path.parent.mkdir(parents=True, exist_ok=True)
         path.touch()
-    touched = _in(project, "--touch")
+    touched = _in(project, "--touch", "--forceall")  # every job's params and code recorded
     assert touched.returncode == 0, touched.stderr
     assert job_counts(_in(project, "-n").stdout) == {}
     return project
@@ -188,7 +193,8 @@ def test_a_rope_change_reruns_only_the_bayesian_tables_and_what_collects_them(bu
     (built_checkout / "rope.yaml").write_text("bayes:\n  rope:\n    conflicts: 0.4\n")
     result = _in(built_checkout, "-n", "--configfile", "rope.yaml")
     planned = job_counts(result.stdout)
-    assert set(planned) - {"total", "all"} == {"table", "ledger", "report", "manifest"}
+    expected = {"table", "rope_sensitivity", "ledger", "report", "manifest"}
+    assert set(planned) - {"total", "all"} == expected
     bayesian = [t for t, e in registry.generic_tables().items() if "bayes" in str(e)]
     assert planned["table"] == len(bayesian) == 5
     assert all(f"table={t}" in result.stdout for t in bayesian)

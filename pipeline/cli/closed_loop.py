@@ -72,12 +72,6 @@ def _exhibits(args: argparse.Namespace) -> None:
         measures, args.power["n_grid"], args.power["resamples"], args.alpha, args.seed
     )
     write_table("table_closed_loop_power", power, label, tables / "table_closed_loop_power")
-    widths = np.round(np.linspace(0.005, 0.5, 100), 4)
-    curves = exhibits.rope_curves(measures, widths, args.bayes)
-    write_table("table_rope_sensitivity", exhibits.rope_table(curves, widths, args.bayes), label,
-                tables / "table_rope_sensitivity")  # fmt: skip
-    save_figure(exhibits.rope_figure(curves, widths, args.bayes), "fig_rope_sensitivity", label,
-                figures / "fig_rope_sensitivity")  # fmt: skip
     frames = pickle.loads(Path(args.frames).read_bytes())
     k = busiest_moment(frames)
     detail = (
@@ -86,6 +80,17 @@ def _exhibits(args: argparse.Namespace) -> None:
     )
     save_figure(session_snapshot(frames, k), "fig_session", label, figures / "fig_session", detail)
     animate_session(frames, figures / "anim_session.gif")
+
+
+def _rope_sensitivity(args: argparse.Namespace) -> None:
+    measures = objective_measures(pd.read_csv(args.sessions, dtype={"character": str}))
+    widths = np.round(np.linspace(0.005, 0.5, 100), 4)
+    curves = exhibits.rope_curves(measures, widths, args.bayes)
+    label = args.data_label
+    write_table("table_rope_sensitivity", exhibits.rope_table(curves, widths, args.bayes), label,
+                Path(args.tables_dir) / "table_rope_sensitivity")  # fmt: skip
+    save_figure(exhibits.rope_figure(curves, widths, args.bayes), "fig_rope_sensitivity", label,
+                Path(args.figures_dir) / "fig_rope_sensitivity")  # fmt: skip
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -106,11 +111,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True)
     p.set_defaults(func=_input)
 
-    p = sub.add_parser("closed-loop-exhibits", help="effects, power, ROPE widths, a session")
+    p = sub.add_parser("closed-loop-exhibits", help="effects, power and one session")
     p.add_argument("--sessions", required=True, help="the sessions' hrc_characters rows")
     p.add_argument("--frames", required=True, help="the recorded character (pickle)")
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
-    p.add_argument("--bayes", type=json_value, required=True, help="JSON: config bayes")
     p.add_argument("--power", type=json_value, required=True, help="JSON: closed_loop.power")
     p.add_argument("--alpha", type=float, required=True)
     p.add_argument("--seed", type=int, required=True)
@@ -118,3 +122,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--figures-dir", required=True)
     p.set_defaults(func=_exhibits)
+
+    p = sub.add_parser("rope-sensitivity", help="model vs wizard: P(ROPE) as the ROPE widens")
+    p.add_argument("--sessions", required=True, help="the sessions' hrc_characters rows")
+    p.add_argument("--bayes", type=json_value, required=True, help="JSON: config bayes")
+    p.add_argument("--data-label", required=True)
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--figures-dir", required=True)
+    p.set_defaults(func=_rope_sensitivity)

@@ -25,6 +25,7 @@ COMMANDS = {
     "simulate-sessions": "closed_loop",
     "closed-loop-input": "closed_loop",
     "closed-loop-exhibits": "closed_loop",
+    "rope-sensitivity": "closed_loop",
     "chapter4-tables": "chapter4",
     "chapter4-figures": "chapter4",
     "motion-summary": "motion",

@@ -6,6 +6,9 @@ CLOSED_LOOP_FITS = {
 }
 
 
+CLOSED_LOOP_LABEL = f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}"
+
+
 rule closed_loop_sessions:
     input:
         **CLOSED_LOOP_FITS,
@@ -56,10 +59,9 @@ rule closed_loop_exhibits:
         outputs_of(registry.of_rule("closed_loop_exhibits")),
     params:
         seed=SEED,
-        bayes=json.dumps(config["bayes"], sort_keys=True),
         power=json.dumps(config["closed_loop"]["power"], sort_keys=True),
         alpha=config["analysis"]["alpha"],
-        label=f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}",
+        label=CLOSED_LOOP_LABEL,
         code=code("closed_loop"),
     conda:
         ENV
@@ -67,6 +69,25 @@ rule closed_loop_exhibits:
         "logs/closed_loop_exhibits.log",
     shell:
         "python -m pipeline closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
-        " --reported {input.reported} --bayes {params.bayes:q} --power {params.power:q}"
+        " --reported {input.reported} --power {params.power:q}"
         " --alpha {params.alpha} --seed {params.seed} --data-label {params.label:q}"
         " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule rope_sensitivity:
+    input:
+        sessions="results/closed_loop/sessions.csv",
+    output:
+        outputs_of(registry.of_rule("rope_sensitivity")),
+    params:
+        bayes=json.dumps(config["bayes"], sort_keys=True),
+        label=CLOSED_LOOP_LABEL,
+        code=code("closed_loop"),
+    conda:
+        ENV
+    log:
+        "logs/rope_sensitivity.log",
+    shell:
+        "python -m pipeline rope-sensitivity --sessions {input.sessions} --bayes {params.bayes:q}"
+        " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
+        " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
