@@ -22,6 +22,7 @@ except InputError as err:
 
 
 include: "pipeline/rules/common.smk"
+include: "pipeline/rules/inputs.smk"
 include: "pipeline/rules/hrc.smk"
 include: "pipeline/rules/motion.smk"
 include: "pipeline/rules/chapter4.smk"

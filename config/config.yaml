@@ -31,6 +31,7 @@ synthetic:
     agreement: 0.7                     # an assumption: the thesis does not cross Q2 with Q3
 
 motion:
+  rate_hz: 100                         # Section 4.1: the motion logs' sampling rate (checked)
   downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
 
 # Chapter 4 model fits (Sections 4.5-4.8). A profile names the optimiser and its budget:

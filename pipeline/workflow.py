@@ -3,6 +3,7 @@ linter asks): the jobs' environment, code fingerprints, exhibit outputs, input p
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import shlex
@@ -12,6 +13,7 @@ from pathlib import Path
 
 from pipeline import registry
 from pipeline.codebase import fingerprint
+from pipeline.errors import InputError
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
 
 
@@ -31,15 +33,32 @@ def code(project: Path | str, cli_module: str) -> str:
     return fingerprint(project, f"pipeline.cli.{cli_module}")
 
 
+def content_digest(files: Mapping[str, Iterable[str]]) -> str:
+    """One SHA-256 over the bytes of a run's real input files (config key -> paths), a
+    parameter of every job that reads their validated copies. Snakemake ignores a deleted
+    intermediate file and reruns on mtimes only; with the content as a parameter, a changed
+    real input reruns what reads it (even after a failed validation removed the typed
+    copies), and a deleted one stops the run here, naming its config key."""
+    digest = hashlib.sha256()
+    for key, paths in files.items():
+        for path in paths:
+            try:
+                digest.update(Path(path).read_bytes())
+            except FileNotFoundError:
+                raise InputError(f"config {key}: {path}: file not found") from None
+    return digest.hexdigest()
+
+
 def outputs_of(entries: Mapping[str, Mapping]) -> list[str]:
     """Every file the rules write for these registry entries."""
     return [path for e in entries.values() for path in registry.outputs(e)]
 
 
-def exhibit_data(datasets: Mapping[str, str], wildcards) -> str:
-    """The dataset a generic table or figure is built from (an input function)."""
+def of_dataset(values: Mapping[str, str], wildcards) -> str:
+    """The value for the dataset a generic table or figure is built from (its file, or its
+    data label): an input or params function."""
     name = wildcards.get("table") or wildcards.get("figure")
-    return datasets[registry.entry(name).get("dataset", "measures")]
+    return values[registry.entry(name).get("dataset", "measures")]
 
 
 def motion_logs(directories: Mapping[str, str], experiment: str) -> list[str]:

@@ -12,6 +12,7 @@ import yaml
 from pipeline import registry
 from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import write_parquet
+from pipeline.io import sha256
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from tests.conftest import ROOT
 
@@ -72,7 +73,14 @@ def test_dry_run_lists_every_table(workdir):
 
 def test_one_table_builds_only_what_it_needs(workdir):
     dry = snakemake(workdir, "-n", "reports/tables/table_A_1.md")
-    expected = {"hrc_measures": 1, "synthetic_hrc": 1, "table": 1, "total": 3}
+    expected = {
+        "synthetic_hrc": 1,
+        "synthetic_interviews": 1,
+        "validate_hrc": 1,
+        "hrc_measures": 1,
+        "table": 1,
+        "total": 5,
+    }
     assert job_counts(dry.stdout) == expected
     run = snakemake(workdir, "reports/tables/table_A_1.md")
     assert run.returncode == 0, run.stdout
@@ -83,20 +91,26 @@ def test_one_table_builds_only_what_it_needs(workdir):
     assert "\\toprule" in (workdir / "reports" / "tables" / "table_A_1.tex").read_text()
 
 
-def test_malformed_csv_stops_with_one_message_and_no_output(workdir, cohort):
-    characters, questionnaire = cohort
+def _real_hrc(workdir, characters, questionnaire):
+    """The two HRC tables as a user's files, and real.yaml pointing the config at them."""
     raw = workdir / "data" / "raw"
-    raw.mkdir(parents=True)
+    raw.mkdir(parents=True, exist_ok=True)
     characters.to_csv(raw / "hrc_characters.csv", index=False)
-    bad = questionnaire.copy()
-    bad.loc[12, "score"] = 7
-    bad.to_csv(raw / "questionnaire_items.csv", index=False)
+    questionnaire.to_csv(raw / "questionnaire_items.csv", index=False)
     config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
     config["input"]["hrc"] = {
         "characters": "data/raw/hrc_characters.csv",
         "questionnaire": "data/raw/questionnaire_items.csv",
     }
     (workdir / "real.yaml").write_text(yaml.safe_dump(config))
+    return raw
+
+
+def test_malformed_csv_stops_with_one_message_and_no_output(workdir, cohort):
+    characters, questionnaire = cohort
+    bad = questionnaire.copy()
+    bad.loc[12, "score"] = 7
+    raw = _real_hrc(workdir, characters, bad)
     result = snakemake(workdir, "reports/tables/table_5_9.md", "--configfile", "real.yaml")
     assert result.returncode != 0
     errors = [ln for ln in result.stdout.splitlines() if ln.startswith("error: ")]
@@ -105,6 +119,51 @@ def test_malformed_csv_stops_with_one_message_and_no_output(workdir, cohort):
     assert not (workdir / "results" / "hrc" / "participant_measures.csv").exists()
     assert not (workdir / "reports" / "tables").exists()
     assert pd.read_csv(raw / "questionnaire_items.csv").loc[12, "score"] == 7  # input untouched
+
+
+def _hashes(folder) -> dict[str, str]:
+    return {str(p.relative_to(folder)): sha256(p) for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_after_a_good_run_a_bad_or_deleted_input_stops_before_any_result_changes(workdir, cohort):
+    characters, questionnaire = cohort
+    raw = _real_hrc(workdir, characters, questionnaire)
+    target = ("reports/tables/table_5_1.md", "--configfile", "real.yaml")
+    good = snakemake(workdir, *target)
+    assert good.returncode == 0, good.stdout
+    table = (workdir / "reports/tables/table_5_1.md").read_text()
+    assert "data/raw/hrc_characters.csv and data/raw/questionnaire_items.csv" in table
+    before = _hashes(workdir / "reports") | _hashes(workdir / "results" / "hrc")
+
+    bad = characters.copy()
+    bad.loc[3, "time_s"] = 1e12  # passes the schema (a time > 0), not the design
+    bad.to_csv(raw / "hrc_characters.csv", index=False)
+    failed = snakemake(workdir, *target)
+    assert failed.returncode != 0
+    errors = [ln for ln in failed.stdout.splitlines() if ln.startswith("error: ")]
+    assert len(errors) == 1 and "hrc_characters.csv: column 'time_s': rows 4" in errors[0]
+    assert "rule validate_hrc" in failed.stdout or "validate_hrc" in failed.stdout
+    assert _hashes(workdir / "reports") | _hashes(workdir / "results" / "hrc") == before
+    assert not [p for p in workdir.rglob("*.tmp*")]  # no temporary file left behind
+
+    (raw / "questionnaire_items.csv").unlink()
+    missing = snakemake(workdir, *target)
+    assert missing.returncode != 0
+    assert "error: config input.hrc: data/raw/questionnaire_items.csv: file not found" in (
+        missing.stdout
+    )
+    assert _hashes(workdir / "reports") | _hashes(workdir / "results" / "hrc") == before
+
+    # Fixed, with one time changed: the table is rebuilt from the new data, though the failed
+    # validation had removed the typed copies (Snakemake alone would see nothing to do).
+    questionnaire.to_csv(raw / "questionnaire_items.csv", index=False)
+    fixed = characters.copy()
+    first = characters["participant"] == characters["participant"].iat[0]
+    fixed.loc[first & (characters["condition"] == "negotiation"), "time_s"] *= 1.5
+    fixed.to_csv(raw / "hrc_characters.csv", index=False)
+    rebuilt = snakemake(workdir, *target)
+    assert rebuilt.returncode == 0, rebuilt.stdout
+    assert (workdir / "reports/tables/table_5_1.md").read_text() != table
 
 
 def test_bad_config_stops_naming_the_key(workdir):

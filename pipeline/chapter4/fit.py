@@ -21,7 +21,7 @@ import pandas as pd
 
 from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes
 from pipeline.chapter4.scenes import TrialIndex
-from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.ingest.motion import read_validated_logs
 from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
 
 # Search box of each parameter (field cells for widths, steps for tau). The thesis does not
@@ -104,7 +104,7 @@ def negotiation_training(
     per_style = settings.negotiation_training
     if per_style is None:
         return None
-    logs = read_motion_logs(log_paths(logs_dir))
+    logs = read_validated_logs(logs_dir)
     samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
     styles = dyad_styles(dyad_trial_interaction(samples, logs["blocks"], logs["picks"]))
     return style_balanced_trials(index.frame, split, styles, per_style, settings.seed)

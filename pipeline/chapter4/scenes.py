@@ -17,7 +17,7 @@ import pandas as pd
 
 from dnf_core.colour_policy import demonstrate, select_colours
 from dnf_core.policies import Scenes
-from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.ingest.motion import read_validated_logs
 from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, Grid
 
 COLOUR_INDEX = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
@@ -105,7 +105,7 @@ def load_scenes(
     with_partner: bool = False,
 ) -> tuple[Scenes, TrialIndex]:
     """The scenes of one condition from a fit_input file and its experiment's logs."""
-    logs = read_motion_logs(log_paths(logs_dir))
+    logs = read_validated_logs(logs_dir)
     samples = pd.read_parquet(fit_input)
     samples = samples[samples["condition"] == condition]
     return build_scenes(

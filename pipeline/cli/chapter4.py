@@ -16,7 +16,7 @@ from pipeline.exhibits.chapter4 import chapter4_tables
 from pipeline.exhibits.chapter4_figures import kernel_shapes, model_figures
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
-from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.ingest.motion import read_validated_logs
 from pipeline.io import write_csv
 from pipeline.reproduction.compare import compare, read_reported
 
@@ -26,7 +26,7 @@ def _tables(args: argparse.Namespace) -> None:
     is not calibrated to them)."""
     fits = read_fits(args.fits)
     layers = {k.removeprefix("negotiation_"): v for k, v in read_fits(args.layers).items()}
-    participants = read_motion_logs(log_paths(args.dyadic_logs))["participants"]
+    participants = read_validated_logs(args.dyadic_logs)["participants"]
     reported = read_reported(args.reported)
     for table_id, built in chapter4_tables(fits, layers, participants, reported).items():
         write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)

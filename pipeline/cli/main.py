@@ -15,6 +15,8 @@ COMMANDS = {
     "synthesise-hrc": "synthesise",
     "synthesise-interviews": "synthesise",
     "synthesise-motion": "synthesise",
+    "validate-hrc": "validate",
+    "validate-motion": "validate",
     "measures": "measure",
     "motion-fit-input": "measure",
     "fit-policy": "fit",

@@ -9,12 +9,12 @@ from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.motion import cohort_summary, demographics_summary
 from pipeline.exhibits.motion_figures import trial_top_view
 from pipeline.exhibits.render import write_table
-from pipeline.ingest.motion import log_paths, read_motion_logs
+from pipeline.ingest.motion import read_validated_logs
 from pipeline.task_geometry import CONDITIONS, EXPERIMENTS
 
 
 def _both_experiments(args: argparse.Namespace) -> dict[str, dict]:
-    return {e: read_motion_logs(log_paths(getattr(args, e))) for e in EXPERIMENTS}
+    return {e: read_validated_logs(getattr(args, e)) for e in EXPERIMENTS}
 
 
 def _summary(args: argparse.Namespace) -> None:

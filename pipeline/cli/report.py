@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from pipeline.cli.arguments import json_value
+from pipeline.ingest.sources import read_sources, source_record
 from pipeline.io import write_text
 from pipeline.report.page import build
 from pipeline.report.summary import run_summary
@@ -18,9 +19,12 @@ def _report(args: argparse.Namespace) -> None:
         comparisons_dir=Path(args.comparisons_dir),
         ledger_csv=Path(args.ledger),
         config=args.config,
-        inputs=[Path(p) for p in args.inputs],
+        sources=read_sources(args.sources)
+        + [
+            source_record(f"reference: {Path(p).name}", p, "reference", None)
+            for p in args.reference
+        ],
         data_label=args.data_label,
-        synthetic=args.synthetic,
     )
     write_text(args.out, page)
 
@@ -38,9 +42,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--config", type=json_value, required=True, help="the run's config as JSON (provenance)"
     )
-    p.add_argument("--inputs", nargs="+", required=True, help="input files to hash")
+    p.add_argument(
+        "--sources", nargs="+", required=True, help="the validation steps' sources.json records"
+    )
+    p.add_argument("--reference", nargs="*", default=[], help="reference files to hash")
     p.add_argument("--data-label", required=True, help="data source named on the page")
-    p.add_argument("--synthetic", action="store_true", help="data is the synthetic cohort")
     p.add_argument("--out", required=True, help="output reports/report.html")
     p.set_defaults(func=_report)
 

@@ -15,19 +15,15 @@ from pipeline.exhibits.build import build
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.figures import draw
 from pipeline.exhibits.render import write_table
-from pipeline.ingest.hrc import HRC_CHARACTERS_SCHEMA, INTERVIEWS_SCHEMA, read_validated
 from pipeline.io import write_csv
 from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
 
 DATASETS = ("measures", "interviews", "characters", "car")
 
 
-def _data(dataset: str, path: Path) -> pd.DataFrame:
-    if dataset == "interviews":
-        return read_validated(path, INTERVIEWS_SCHEMA)
-    if dataset == "characters":
-        return read_validated(path, HRC_CHARACTERS_SCHEMA)
-    return pd.read_csv(path)
+def _data(path: Path) -> pd.DataFrame:
+    """A dataset: a validated input's typed copy (Parquet) or a derived table (CSV)."""
+    return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
 
 
 def _table(args: argparse.Namespace) -> None:
@@ -35,7 +31,7 @@ def _table(args: argparse.Namespace) -> None:
     if "rule" in entry:
         raise InputError(f"table {args.id} is built by the {entry['rule']} step, not `table`")
     dataset = entry.get("dataset", "measures")
-    built = build(entry, {dataset: _data(dataset, Path(args.data))}, args.alpha, args.options)
+    built = build(entry, {dataset: _data(Path(args.data))}, args.alpha, args.options)
     write_table(args.id, built, args.data_label, Path(args.prefix))
     targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
     reported = read_reported(args.reported)
@@ -55,8 +51,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--data",
         required=True,
-        help="the entry's dataset: participant_measures.csv (default), interviews.csv, "
-        "hrc_characters.csv or car_trials.csv",
+        help="the entry's dataset: participant_measures.csv (default), car_trials.csv, or "
+        "the validated interviews or characters (Parquet)",
     )
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--alpha", type=float, required=True, help="JB significance level")

@@ -177,3 +177,11 @@ def read_validated(path: Path, schema: pa.DataFrameSchema) -> pd.DataFrame:
     except pd.errors.EmptyDataError as err:
         raise InputError(f"{path}: file is empty; expected a header and rows") from err
     return validate(path, frame, schema, _WIDE_CHECK_COLUMN, file_lines=True)
+
+
+# The three HRC tables by name, as the validation step reads them.
+SCHEMAS = {
+    "characters": HRC_CHARACTERS_SCHEMA,
+    "questionnaire": QUESTIONNAIRE_SCHEMA,
+    "interviews": INTERVIEWS_SCHEMA,
+}

@@ -282,6 +282,22 @@ def check_consistency(tables: dict[str, pd.DataFrame], paths: dict[str, Path]) -
         raise InputError("\n".join(problems))
 
 
+def check_sampling_rate(samples: pd.DataFrame, path: Path, rate_hz: float) -> None:
+    """Each track's median sample step is 1/rate_hz (within 5 %): a log recorded at
+    another rate would be downsampled and fitted on the wrong time base (Section 4.1)."""
+    step = samples.groupby(["group", "trial", "agent"], sort=False)["t"].diff()
+    median = step.groupby([samples["group"], samples["trial"], samples["agent"]]).median()
+    off = median[(median - 1 / rate_hz).abs() > 0.05 / rate_hz]
+    if not off.empty:
+        tracks = ", ".join(f"{g}/{t}/{a}" for g, t, a in off.index[:5])
+        more = " ..." if len(off) > 5 else ""
+        raise InputError(
+            f"{path}: column 't': {len(off)} tracks ({tracks}{more}) are sampled every "
+            f"{off.iloc[0] * 1000:.3g} ms; expected {1000 / rate_hz:g} ms "
+            f"(config motion.rate_hz {rate_hz:g}): resample the logs or set the rate"
+        )
+
+
 def log_paths(directory: Path | str) -> dict[str, Path]:
     """The four tables' files in one experiment's log directory."""
     return {name: Path(directory) / f"{name}.parquet" for name in TABLES}
@@ -301,6 +317,12 @@ def read_motion_logs(paths: dict[str, Path]) -> dict[str, pd.DataFrame]:
         raise InputError("\n".join(problems))
     check_consistency(tables, paths)
     return tables
+
+
+def read_validated_logs(directory: Path | str) -> dict[str, pd.DataFrame]:
+    """The four typed copies the validation step wrote (`validate-motion`), unchecked: every
+    consumer of motion logs reads these, never the raw files."""
+    return {name: pq.read_table(path).to_pandas() for name, path in log_paths(directory).items()}
 
 
 def finite_wrist(samples: pd.DataFrame) -> np.ndarray:

@@ -2,20 +2,16 @@
 
 Completion time = sum of character times; robot task share = mean over characters of
 blocks_robot / blocks_total; conflicts = sum over characters; each Godspeed dimension =
-mean of its items. The design is checked first: every participant saw both conditions
-of the experiment and answered every item.
+mean of its items. The inputs are the validated copies (`pipeline.ingest.hrc_design`
+checked the design: every participant saw both conditions and answered every item).
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 import pandas as pd
 
 from pipeline.constants import (
     CHARACTER_EXPERIMENTS,
-    GODSPEED_ITEMS,
-    HRC_CHARACTERS,
     HRC_CONDITIONS,
     PERDITA_ITEMS,
 )
@@ -24,54 +20,18 @@ from pipeline.errors import InputError
 KEYS = ["experiment", "participant", "condition", "session_order"]
 
 
-def _check_design(characters: pd.DataFrame, path: Path) -> None:
-    for experiment in CHARACTER_EXPERIMENTS:
-        conditions = HRC_CONDITIONS[experiment]
-        rows = characters[characters["experiment"] == experiment]
-        if rows.empty:
-            continue
-        wrong = sorted(set(rows["condition"]) - set(conditions))
-        if wrong:
-            raise InputError(
-                f"{path}: column 'condition': {experiment} has conditions {wrong}; "
-                f"expected only {list(conditions)}"
-            )
-        cells = rows.groupby(["participant", "condition"]).size().unstack(fill_value=0)
-        cells = cells.reindex(columns=list(conditions), fill_value=0)
-        incomplete = cells[(cells != len(HRC_CHARACTERS)).any(axis=1)]
-        if not incomplete.empty:
-            raise InputError(
-                f"{path}: {experiment} participants {incomplete.index.tolist()[:10]} do not "
-                f"have all {len(HRC_CHARACTERS)} characters in both conditions {list(conditions)}"
-            )
-
-
-def participant_measures(
-    characters: pd.DataFrame,
-    questionnaire: pd.DataFrame,
-    characters_path: Path = Path("hrc_characters.csv"),
-    questionnaire_path: Path = Path("questionnaire_items.csv"),
-) -> pd.DataFrame:
+def participant_measures(characters: pd.DataFrame, questionnaire: pd.DataFrame) -> pd.DataFrame:
     """Tidy table: experiment, participant, condition, session_order, measure, value.
 
     The car experiment's rows (if any) are its per-participant means over the three trials
     of each condition (`car_trials`), with session_order the condition's first trial."""
     car = car_trials(characters, questionnaire)
     characters = characters[characters["experiment"].isin(CHARACTER_EXPERIMENTS)]
-    _check_design(characters, characters_path)
     objective = objective_measures(characters)
     godspeed = questionnaire[
         (questionnaire["instrument"] == "godspeed")
         & questionnaire["experiment"].isin(CHARACTER_EXPERIMENTS)
     ]
-    counts = godspeed.groupby(["experiment", "participant", "condition", "dimension"]).size()
-    expected = counts.index.get_level_values("dimension").map(GODSPEED_ITEMS)
-    short = counts[counts.to_numpy() != expected.to_numpy()]
-    if not short.empty:
-        raise InputError(
-            f"{questionnaire_path}: Godspeed answers incomplete for "
-            f"{[tuple(k) for k in short.index[:5]]}: expected {dict(GODSPEED_ITEMS)} items"
-        )
     subjective = (
         godspeed.rename(columns={"trial": "session_order", "dimension": "measure"})
         .groupby([*KEYS, "measure"], as_index=False)["score"]

@@ -19,7 +19,7 @@ import yaml
 
 from pipeline import registry
 from pipeline.exhibits.render import caption
-from pipeline.io import sha256
+from pipeline.ingest.sources import simulated_roles
 from pipeline.reproduction import ledger as ledger_module
 
 PACKAGES = (
@@ -159,9 +159,8 @@ def build(
     comparisons_dir: Path,
     ledger_csv: Path,
     config: dict,
-    inputs: list[Path],
+    sources: list[dict],
     data_label: str,
-    synthetic: bool,
 ) -> str:
     """The report page as a string: every registry exhibit by chapter (figures first), the
     ledger's summary, provenance."""
@@ -184,7 +183,7 @@ def build(
         "commit": _commit(Path.cwd()),
         "config": html.escape(yaml.safe_dump(config, sort_keys=False)),
         "inputs": _html_table(
-            pd.DataFrame({"file": [str(p) for p in inputs], "sha256": [sha256(p) for p in inputs]})
+            pd.DataFrame(sources, columns=["role", "path", "kind", "rows", "sha256"])
         ),
         "packages": _html_table(
             pd.DataFrame({"package": PACKAGES, "version": [metadata.version(p) for p in PACKAGES]})
@@ -198,7 +197,7 @@ def build(
     return template.render(
         title="A Novel Decision-Making Architecture for Human-Robot Collaboration",
         data_label=html.escape(data_label),
-        synthetic=synthetic,
+        simulated=simulated_roles(sources),
         chapters=chapters,
         ledger_summary=_html_table(summary),
         n_inconsistent=len(inconsistent),

@@ -21,6 +21,7 @@ rule fit_policy:
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(wildcards.model),
+        inputs=MOTION_DIGEST,
         code=code("fit"),
     threads: config["chapter4"]["threads"]
     conda:
@@ -50,6 +51,7 @@ rule fit_negotiation:
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(f"negotiation_{wildcards.layer}"),
+        inputs=MOTION_DIGEST,
         code=code("fit"),
     threads: config["chapter4"]["threads"]
     conda:
@@ -75,6 +77,7 @@ rule chapter4_tables:
     params:
         label=MOTION_LABEL,
         dyadic=lambda wildcards, input: Path(input.dyadic[0]).parent,
+        inputs=MOTION_DIGEST,
         code=code("chapter4"),
     conda:
         ENV
@@ -103,6 +106,7 @@ rule chapter4_figures:
         dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        inputs=MOTION_DIGEST,
         code=code("chapter4"),
     conda:
         ENV

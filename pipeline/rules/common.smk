@@ -3,6 +3,7 @@
 # Every rule's step runs as `python -m pipeline <step> ... 3>&2 2> {log}`: its stderr goes
 # to its log, fd 3 is the console, where long jobs draw progress (pipeline/progress.py).
 import json
+import sys
 from functools import partial
 from pathlib import Path
 
@@ -11,6 +12,7 @@ import yaml
 from pipeline import registry
 from pipeline import workflow as helpers
 from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
+from pipeline.errors import InputError
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
 from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS
 from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
@@ -32,11 +34,14 @@ CALIBRATED_CHARACTERS = "data/raw/synthetic/hrc_characters.csv"
 CALIBRATED_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
 SIMULATED = "exp1 exp2" if CLOSED_LOOP_HRC else ""  # experiments whose objective data are sessions
 
+# Raw HRC inputs: read by validate_hrc only (pipeline/rules/inputs.smk); every other job
+# reads its typed copies (VALIDATED_HRC). Their kinds go into the validation record.
 if SYNTHETIC_HRC:
     HRC_CHARACTERS = (
         "data/raw/closed_loop/hrc_characters.csv" if CLOSED_LOOP_HRC else CALIBRATED_CHARACTERS
     )
     HRC_QUESTIONNAIRE = CALIBRATED_QUESTIONNAIRE
+    HRC_KIND = "closed-loop" if CLOSED_LOOP_HRC else "synthetic"
     TARGETS = config["synthetic"]["hrc"]["targets"]
     DATA_LABEL = (
         f"closed-loop sessions with the fitted architecture as the robot (Experiments 1-2) and "
@@ -48,13 +53,24 @@ if SYNTHETIC_HRC:
 else:
     HRC_CHARACTERS = HRC_SOURCE["characters"]
     HRC_QUESTIONNAIRE = HRC_SOURCE["questionnaire"]
+    HRC_KIND = "real"
     TARGETS = None
-    DATA_LABEL = f"{Path(HRC_CHARACTERS).name} and {Path(HRC_QUESTIONNAIRE).name}"
+    DATA_LABEL = f"{HRC_CHARACTERS} and {HRC_QUESTIONNAIRE}"
 
 if config["input"]["interviews"] == "synthetic":
     INTERVIEWS = "data/raw/synthetic/interviews.csv"
+    INTERVIEWS_KIND = "synthetic"
+    INTERVIEWS_LABEL = f"synthetic interview codes, seed {SEED}"
 else:
     INTERVIEWS = config["input"]["interviews"]
+    INTERVIEWS_KIND = "real"
+    INTERVIEWS_LABEL = INTERVIEWS
+
+VALIDATED_HRC = {
+    name: f"results/inputs/hrc/{name}.parquet"
+    for name in ("characters", "questionnaire", "interviews")
+}
+HRC_SOURCES = "results/inputs/hrc/sources.json"
 
 TABLES = list(registry.generic_tables())
 FIGURES = list(registry.generic_figures())
@@ -65,12 +81,14 @@ COMPARISONS = [
     f"reports/comparison/{t}.csv" for t, e in registry.tables().items() if registry.compared(e)
 ]
 DATASETS = {
-    "interviews": INTERVIEWS,
-    "characters": HRC_CHARACTERS,
+    "interviews": VALIDATED_HRC["interviews"],
+    "characters": VALIDATED_HRC["characters"],
     "measures": "results/hrc/participant_measures.csv",
     "car": "results/hrc/car_trials.csv",
 }
-exhibit_data = partial(helpers.exhibit_data, DATASETS)
+DATASET_LABELS = dict.fromkeys(DATASETS, DATA_LABEL) | {"interviews": INTERVIEWS_LABEL}
+exhibit_data = partial(helpers.of_dataset, DATASETS)
+exhibit_label = partial(helpers.of_dataset, DATASET_LABELS)
 
 
 wildcard_constraints:
@@ -81,16 +99,36 @@ wildcard_constraints:
 # Motion logs of Chapter 4: where they are and how their exhibits name them.
 SYNTHETIC_MOTION = config["input"]["motion"] == "synthetic"
 
+# Raw logs are read by validate_motion only; every other job reads the typed copies.
 if SYNTHETIC_MOTION:
-    MOTION_DIRS = {e: f"data/raw/synthetic/motion/{e}" for e in MOTION_EXPERIMENTS}
+    RAW_MOTION_DIRS = {e: f"data/raw/synthetic/motion/{e}" for e in MOTION_EXPERIMENTS}
+    MOTION_KIND = "synthetic"
     MOTION_LABEL = f"synthetic motion cohort, seed {SEED}"
 else:
-    MOTION_DIRS = config["input"]["motion"]
-    MOTION_LABEL = " and ".join(f"{e} logs in {Path(d).name}" for e, d in MOTION_DIRS.items())
+    RAW_MOTION_DIRS = config["input"]["motion"]
+    MOTION_KIND = "real"
+    MOTION_LABEL = " and ".join(f"{e} logs in {d}" for e, d in RAW_MOTION_DIRS.items())
 
+MOTION_DIRS = {e: f"results/inputs/motion/{e}" for e in MOTION_EXPERIMENTS}
+MOTION_SOURCES = [f"{d}/sources.json" for d in MOTION_DIRS.values()]
+raw_motion_logs = partial(helpers.motion_logs, RAW_MOTION_DIRS)
 motion_logs = partial(helpers.motion_logs, MOTION_DIRS)
 ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
+ALL_RAW_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in raw_motion_logs(e)]
 FIT_INPUTS = [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
+
+# The content of the real inputs, a parameter of the jobs that read their validated copies
+# (pipeline/workflow.py: content_digest); synthetic inputs are outputs of seeded rules.
+try:
+    HRC_DIGEST = helpers.content_digest(
+        {"input.hrc": [HRC_CHARACTERS, HRC_QUESTIONNAIRE] if HRC_KIND == "real" else []}
+        | {"input.interviews": [INTERVIEWS] if INTERVIEWS_KIND == "real" else []}
+    )
+    MOTION_DIGEST = helpers.content_digest(
+        {"input.motion": ALL_RAW_MOTION_LOGS if MOTION_KIND == "real" else []}
+    )
+except InputError as err:
+    sys.exit(f"error: {err}")
 
 # Chapter 4 fits: the config values a fit uses (the chosen profile resolved), its seeded
 # replicates, and the pinned starting parameters per fit (with their provenance), if any.

@@ -49,12 +49,13 @@ if config["input"]["interviews"] == "synthetic":
 
 rule hrc_measures:
     input:
-        characters=HRC_CHARACTERS,
-        questionnaire=HRC_QUESTIONNAIRE,
+        characters=VALIDATED_HRC["characters"],
+        questionnaire=VALIDATED_HRC["questionnaire"],
     output:
         measures="results/hrc/participant_measures.csv",
         car="results/hrc/car_trials.csv",
     params:
+        inputs=HRC_DIGEST,
         code=code("measure"),
     conda:
         ENV

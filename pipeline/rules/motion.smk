@@ -32,6 +32,7 @@ rule motion_fit_input:
     params:
         logs=lambda wildcards: MOTION_DIRS[wildcards.experiment],
         factor=config["motion"]["downsample"],
+        inputs=MOTION_DIGEST,
         code=code("measure"),
     conda:
         ENV
@@ -49,6 +50,7 @@ rule motion_summary:
     params:
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
+        inputs=MOTION_DIGEST,
         code=code("motion"),
     conda:
         ENV
@@ -68,6 +70,7 @@ rule motion_figure:
     params:
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
+        inputs=MOTION_DIGEST,
         code=code("motion"),
     conda:
         ENV

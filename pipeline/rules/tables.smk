@@ -17,10 +17,11 @@ rule table:
         options=lambda wildcards: json.dumps(
             registry.run_options(registry.entry(wildcards.table), config), sort_keys=True
         ),
-        label=DATA_LABEL,
+        label=exhibit_label,
         targets=f"--targets {TARGETS}" if TARGETS else "",
         simulated=f"--simulated {SIMULATED}" if SIMULATED else "",
         prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
+        inputs=HRC_DIGEST,
         code=code("tables"),
     conda:
         ENV
@@ -40,8 +41,9 @@ rule figure:
         png="reports/figures/{figure}.png",
         pdf="reports/figures/{figure}.pdf",
     params:
-        label=DATA_LABEL,
+        label=exhibit_label,
         prefix=lambda wildcards: f"reports/figures/{wildcards.figure}",
+        inputs=HRC_DIGEST,
         code=code("tables"),
     conda:
         ENV
@@ -75,14 +77,14 @@ rule report:
     input:
         exhibits=EXHIBIT_OUTPUTS,
         ledger="reports/ledger.csv",
-        data=[HRC_CHARACTERS, HRC_QUESTIONNAIRE, INTERVIEWS, config["reported"]]
-        + ([TARGETS] if TARGETS else []),
+        sources=[HRC_SOURCES, *MOTION_SOURCES],
+        reference=[config["reported"], *([TARGETS] if TARGETS else [])],
     output:
         "reports/report.html",
     params:
         label=DATA_LABEL,
-        synthetic="--synthetic" if SYNTHETIC_HRC else "",
         config=json.dumps(config),  # the whole config, shown as the run's provenance
+        inputs=HRC_DIGEST + MOTION_DIGEST,
         code=code("report"),
     conda:
         ENV
@@ -91,7 +93,7 @@ rule report:
     shell:
         "python -m pipeline report --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison --ledger {input.ledger} --config {params.config:q}"
-        " --inputs {input.data} --data-label {params.label:q} {params.synthetic}"
+        " --sources {input.sources} --reference {input.reference} --data-label {params.label:q}"
         " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
@@ -100,7 +102,7 @@ rule manifest:
         EXHIBIT_OUTPUTS,
         FIT_INPUTS,
         FITS,
-        ALL_MOTION_LOGS if SYNTHETIC_MOTION else [],
+        ALL_RAW_MOTION_LOGS if SYNTHETIC_MOTION else [],
         "reports/ledger.csv",
         "reports/ledger.md",
         "reports/report.html",

@@ -1,5 +1,7 @@
 """Motion-log ingest: every malformed input stops with a message naming file, column, rows."""
 
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -180,14 +182,45 @@ def test_several_problems_reported_together(tmp_path, dyadic):
     )
 
 
+def _validate(tmp_path, rate_hz=100) -> tuple[int, object]:
+    out = tmp_path / "out"
+    args = ["validate-motion", "--experiment", "dyadic", "--logs", str(tmp_path)]
+    args += ["--rate-hz", str(rate_hz), "--kind", "real", "--out-dir", str(out)]
+    return main(args), out
+
+
 def test_cli_bad_logs_write_nothing(tmp_path, dyadic, capsys):
     picks = dyadic["picks"].copy()
     picks.loc[0, "block_id"] = 12
     write(tmp_path, dyadic, picks=picks)
-    out = tmp_path / "out" / "fit_input.parquet"
-    code = main(["motion-fit-input", "--logs", str(tmp_path), "--factor", "15", "--out", str(out)])
+    code, out = _validate(tmp_path)
     assert code == 1 and "found 12" in capsys.readouterr().err
-    assert not out.parent.exists() or not any(out.parent.iterdir())
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_cli_good_logs_give_typed_copies_and_their_record(tmp_path, dyadic):
+    paths = write(tmp_path, dyadic)
+    code, out = _validate(tmp_path)
+    assert code == 0
+    record = json.loads((out / "sources.json").read_text())
+    assert [r["path"] for r in record] == [str(paths[n]) for n in TABLES]
+    assert {r["kind"] for r in record} == {"real"}
+    copy = pd.read_parquet(out / "samples.parquet")
+    pd.testing.assert_frame_equal(copy, read_motion_logs(paths)["samples"])
+
+
+def test_a_log_at_another_rate_is_refused(tmp_path, dyadic, capsys):
+    samples = dyadic["samples"].assign(t=dyadic["samples"]["t"] / 2)  # 200 Hz
+    picks = dyadic["picks"].assign(
+        t_grasp=dyadic["picks"]["t_grasp"] / 2, t_place=dyadic["picks"]["t_place"] / 2
+    )
+    write(tmp_path, dyadic, samples=samples, picks=picks)
+    code, out = _validate(tmp_path)
+    err = capsys.readouterr().err
+    assert code == 1 and "samples.parquet: column 't'" in err
+    assert "every 5 ms; expected 10 ms" in err and "motion.rate_hz" in err
+    assert not out.exists() or not any(out.iterdir())
+    assert _validate(tmp_path, rate_hz=200)[0] == 0  # the rate set: accepted
 
 
 def test_nan_wrist_samples_are_allowed(tmp_path, dyadic):

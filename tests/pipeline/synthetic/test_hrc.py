@@ -85,16 +85,6 @@ def test_robot_blocks_realise_each_allowed_share_exactly():
         assert np.all(np.abs(blocks / sizes - share) <= 0.3)  # no all-or-nothing character
 
 
-def test_measures_reject_incomplete_design(cohort):
-    characters, questionnaire = cohort
-    dropped = characters.drop(index=characters.index[:1])
-    with pytest.raises(ValueError, match="do not have all 8 characters"):
-        participant_measures(dropped, questionnaire)
-    short = questionnaire.drop(index=questionnaire.index[:1])
-    with pytest.raises(ValueError, match="Godspeed answers incomplete"):
-        participant_measures(characters, short)
-
-
 def test_measures_definition(cohort):
     characters, questionnaire = cohort
     one = characters[
