@@ -10,11 +10,12 @@ import yaml
 
 from pipeline import registry
 from pipeline.cli.arguments import json_value
-from pipeline.errors import InputError
+from pipeline.errors import InputError, NoData
 from pipeline.exhibits.build import build
 from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.figures import draw
+from pipeline.exhibits.figures import draw, not_drawn
 from pipeline.exhibits.render import write_table
+from pipeline.exhibits.table import not_available
 from pipeline.io import write_csv
 from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
 
@@ -31,7 +32,10 @@ def _table(args: argparse.Namespace) -> None:
     if "rule" in entry:
         raise InputError(f"table {args.id} is built by the {entry['rule']} step, not `table`")
     dataset = entry.get("dataset", "measures")
-    built = build(entry, {dataset: _data(Path(args.data))}, args.alpha, args.options)
+    try:
+        built = build(entry, {dataset: _data(Path(args.data))}, args.alpha, args.options)
+    except NoData as reason:  # degrade, never block: the table says why, the run goes on
+        built = not_available(str(reason))
     write_table(args.id, built, args.data_label, Path(args.prefix))
     targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
     reported = read_reported(args.reported)
@@ -41,8 +45,11 @@ def _table(args: argparse.Namespace) -> None:
 
 def _figure(args: argparse.Namespace) -> None:
     entry = registry.entry(args.id)
-    fig = draw(entry, pd.read_csv(args.data))
-    save_figure(fig, args.id, args.data_label, Path(args.prefix))
+    try:
+        fig, detail = draw(entry, pd.read_csv(args.data)), ""
+    except NoData as reason:
+        fig, detail = not_drawn(str(reason)), f"n/a: {reason}."
+    save_figure(fig, args.id, args.data_label, Path(args.prefix), detail)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

@@ -36,7 +36,7 @@ def _hrc(args: argparse.Namespace) -> None:
             problems.append(str(err))
     if problems:
         raise InputError("\n".join(problems))
-    check_hrc_design(tables, paths)
+    check_hrc_design(tables, paths, interviews_linked=args.interviews_kind == args.kind)
     records = [source_record(f"HRC {n}", paths[n], kinds[n], len(tables[n])) for n in tables]
     _write_copies(Path(args.out_dir), tables, records)
 

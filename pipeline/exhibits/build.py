@@ -9,6 +9,7 @@ import pandas as pd
 from pipeline.constants import HRC_CONDITIONS
 from pipeline.exhibits import chapter5, chapter6
 from pipeline.exhibits.table import BuiltTable
+from pipeline.measures.hrc import require_experiment
 
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
     "anova": chapter5.anova,
@@ -46,5 +47,6 @@ def build(
             f"known: {', '.join(BUILDERS)}"
         ) from None
     frame = data[entry.get("dataset", "measures")]
+    require_experiment(frame, experiment)
     kwargs = dict(entry.get("options", {})) | dict(options)
     return builder(frame, experiment, list(entry.get("measures", [])), alpha, **kwargs)

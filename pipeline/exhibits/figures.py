@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from pipeline.constants import CONDITION_LABELS, GODSPEED_SCALE, MEASURE_LABELS  # noqa: E402
-from pipeline.measures.hrc import paired_values  # noqa: E402
+from pipeline.measures.hrc import paired_values, require_experiment  # noqa: E402
 
 MATLAB_COLOURS = ("#0072BD", "#D95319")  # MATLAB's first two default line colours
 UNITS = {
@@ -160,6 +160,15 @@ FIGURES: Mapping[str, Callable[..., plt.Figure]] = {
 
 def draw(entry: Mapping, data: pd.DataFrame) -> plt.Figure:
     """The figure of a registry entry (builder, experiment, measures, options) from its data."""
+    require_experiment(data, entry["experiment"])
     return FIGURES[entry["builder"]](
         data, entry["experiment"], list(entry["measures"]), **entry.get("options", {})
     )
+
+
+def not_drawn(reason: str) -> plt.Figure:
+    """The figure of an exhibit the data cannot give: the reason where the plot would be."""
+    fig, ax = plt.subplots(figsize=(6, 2.5))
+    ax.axis("off")
+    ax.text(0.5, 0.5, f"n/a: {reason}", ha="center", va="center", wrap=True)
+    return fig

@@ -23,6 +23,12 @@ class BuiltTable:
     notes: tuple[str, ...] = ()
 
 
+def not_available(reason: str) -> BuiltTable:
+    """The table of an exhibit the data cannot give: one n/a cell, the reason in its notes
+    (every printed number of it is then not-recomputed in the ledger)."""
+    return BuiltTable(pd.DataFrame({"Result": ["n/a"]}), long_values(), (f"n/a: {reason}.",))
+
+
 def long_values(records: list[tuple[str, str, float]] = ()) -> pd.DataFrame:
     """(row, column, value) records as a BuiltTable's values frame."""
     return pd.DataFrame(list(records), columns=VALUE_COLUMNS)

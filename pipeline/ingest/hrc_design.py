@@ -131,10 +131,8 @@ def _questionnaire_problems(
     return problems
 
 
-def _interview_problems(
-    interviews: pd.DataFrame, path: Path, characters: pd.DataFrame, characters_path: Path
-) -> list[str]:
-    problems = _same_participants(interviews, path, characters, characters_path)
+def _interview_problems(interviews: pd.DataFrame, path: Path) -> list[str]:
+    problems = []
     q1 = interviews["question"] == "Q1"
     unnamed = interviews.index[q1 & ~_of_its_experiment(interviews)]
     if len(unnamed):
@@ -151,16 +149,23 @@ def _interview_problems(
     return problems
 
 
-def check_hrc_design(tables: Mapping[str, pd.DataFrame], paths: Mapping[str, Path]) -> None:
+def check_hrc_design(
+    tables: Mapping[str, pd.DataFrame],
+    paths: Mapping[str, Path],
+    interviews_linked: bool = True,
+) -> None:
     """The design across characters, questionnaire and interviews (each schema-valid);
-    raise InputError listing every problem."""
-    characters = tables["characters"]
-    problems = _character_problems(characters, paths["characters"])
-    for name, check in (
-        ("questionnaire", _questionnaire_problems),
-        ("interviews", _interview_problems),
-    ):
-        if name in tables:
-            problems += check(tables[name], paths[name], characters, paths["characters"])
+    raise InputError listing every problem. interviews_linked: the interviews are of the
+    task tables' participants (same source); a synthetic stand-in beside real task tables
+    is checked on its own."""
+    characters, path = tables["characters"], paths["characters"]
+    problems = _character_problems(characters, path)
+    problems += _questionnaire_problems(
+        tables["questionnaire"], paths["questionnaire"], characters, path
+    )
+    interviews = tables["interviews"]
+    if interviews_linked:
+        problems += _same_participants(interviews, paths["interviews"], characters, path)
+    problems += _interview_problems(interviews, paths["interviews"])
     if problems:
         raise InputError("\n".join(problems))

@@ -15,7 +15,7 @@ from pipeline.constants import (
     HRC_CONDITIONS,
     PERDITA_ITEMS,
 )
-from pipeline.errors import InputError
+from pipeline.errors import NoData
 
 KEYS = ["experiment", "participant", "condition", "session_order"]
 
@@ -61,11 +61,19 @@ def objective_measures(characters: pd.DataFrame) -> pd.DataFrame:
     )
 
 
+def require_experiment(data: pd.DataFrame, experiment: str) -> None:
+    """Raise NoData if a dataset has no rows of the experiment (a run on data without the
+    car task, say): its exhibits become n/a instead of stopping the run."""
+    rows = data if "experiment" not in data.columns else data[data["experiment"] == experiment]
+    if rows.empty:
+        raise NoData(f"the data have no rows of experiment {experiment!r}")
+
+
 def paired_values(measures: pd.DataFrame, experiment: str, measure: str) -> pd.DataFrame:
     """Participants x conditions (in the experiment's order) for one measure."""
     rows = measures[(measures["experiment"] == experiment) & (measures["measure"] == measure)]
     if rows.empty:
-        raise InputError(f"no {measure!r} values for experiment {experiment!r}")
+        raise NoData(f"the data have no {measure!r} values for experiment {experiment!r}")
     wide = rows.pivot(index="participant", columns="condition", values="value")
     return wide[list(HRC_CONDITIONS[experiment])]
 

@@ -91,3 +91,11 @@ def test_every_problem_listed_at_once(tables):
     characters.loc[0, "time_s"] = 1e12
     characters.loc[1, "character_order"] = 9
     assert len(_problem(tables, "characters", characters).splitlines()) == 2
+
+
+def test_interviews_of_other_participants(tables):
+    interviews = tables["interviews"].assign(participant="someone_else")
+    message = _problem(tables, "interviews", interviews)
+    assert "interviews.csv: column 'participant'" in message and "someone_else" in message
+    # A synthetic stand-in beside real task tables is not about the same people: not linked.
+    check_hrc_design({**tables, "interviews": interviews}, PATHS, interviews_linked=False)
