@@ -74,6 +74,7 @@ car:
   perdita:
     source: "Table 6.3 (dimension sums per trial position, both conditions)"
     table: "6.3"
+    whole_tables: ["6.3"]              # its 48 means and SDs, every number of the table
     t1: {collaboration: ["321.563", "102.55"], interaction: ["331.875", "104.19"], robot_perception: ["438.75", "135.136"], acting: ["206.875", "42.49"]}
     t2: {collaboration: ["340.625", "101.57"], interaction: ["349.0625", "99.34"], robot_perception: ["443.4375", "148.8"], acting: ["200.938", "65.98"]}
     t3: {collaboration: ["315", "116.56"], interaction: ["340.938", "104.47"], robot_perception: ["440", "174.83"], acting: ["199.063", "59.11"]}

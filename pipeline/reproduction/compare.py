@@ -2,7 +2,9 @@
 
 Whether a number matches is `pipeline.reproduction.match`'s rule. ``kind`` says what
 an agreement is worth: ``by-construction`` when the synthetic cohort was calibrated to
-that number (no evidence), ``data`` otherwise (evidence only when the data is real).
+that number (no evidence), ``data`` otherwise (evidence only when the data is real), and
+``setting`` for a value the config sets and a table merely prints (the ROPE half-widths of
+Tables 5.10 and 6.8): shown beside the printed value with verdict ``setting``, never a match.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import pandas as pd
 from pipeline.reproduction.match import agrees, tolerance
 
 ALL_ROWS = "*"  # in by_construction_rows: every row of the table
+SETTING_COLUMNS = {"rope": "bayes.rope"}  # table columns that print a config value: its key
 COLUMNS = [
     "table",
     "row",
@@ -48,7 +51,10 @@ def compare(
         reported_value = float(r.value_x) if readable else np.nan
         tol = tolerance(r.printed, r.status, r.value_x, r.column) if readable else np.nan
         difference = recomputed - reported_value
-        if not readable:
+        setting = r.column in SETTING_COLUMNS
+        if setting:
+            verdict = "setting" if not np.isnan(recomputed) else "not-recomputed"
+        elif not readable:
             verdict = "not-reported"
         elif np.isnan(recomputed):
             verdict = "not-recomputed"
@@ -68,7 +74,9 @@ def compare(
                 "difference": difference,
                 "tolerance": tol,
                 "verdict": verdict,
-                "kind": "by-construction"
+                "kind": "setting"
+                if setting
+                else "by-construction"
                 if ALL_ROWS in constructed or r.row.split("/")[0] in constructed
                 else "data",
             }

@@ -16,7 +16,6 @@ from scipy import stats
 
 from analysis.consistency import anova_from_summary, d_from_f, p_from_f, pooled_d
 from analysis.normality import jarque_bera
-from analysis.proportions import difference_of_proportions
 
 Key = tuple[str, str, str]  # (table, row, column) as in data/reported/thesis_numbers.csv
 N_PER_CONDITION = 40  # Sections 5.5.1-5.5.2
@@ -282,31 +281,30 @@ def _conflict_counts() -> list[Check]:
         checks += [
             Check(
                 ("5.7", "conflicts", f"{cond}/mean"),
-                "from the counts Table 5.13 pins",
+                "from the counts Table 5.13's z values pin",
                 (),
                 lambda v=values: float(v.mean()),
             ),
             Check(
                 ("5.7", "conflicts", f"{cond}/sd"),
-                "sample SD of the counts Table 5.13 pins",
+                "sample SD of the counts Table 5.13's z values pin",
                 (),
                 lambda v=values: float(v.std(ddof=1)),
             ),
             Check(
                 ("5.7", "conflicts", f"{cond}/sd"),
-                "population SD of the counts Table 5.13 pins",
+                "population SD of the counts Table 5.13's z values pin",
                 (),
                 lambda v=values: float(v.std(ddof=0)),
             ),
             Check(
                 ("5.6", f"conflicts/{cond}", "jb_p"),
-                "MATLAB-style JB p of the counts Table 5.13 pins",
+                "MATLAB-style JB p of the counts Table 5.13's z values pin",
                 (),
                 lambda v=values: jarque_bera(v).p_matlab,
             ),
         ]
-    for category, k in (("no_conflicts", 0), ("one_conflict", 1), ("two_conflicts", 2)):
-        c1, c2 = PINNED_CONFLICTS["negotiation"][k], PINNED_CONFLICTS["wizard"][k]
+    for category in ("no_conflicts", "one_conflict", "two_conflicts"):
         checks.append(
             Check(
                 ("5.13", category, "p"),
@@ -315,14 +313,9 @@ def _conflict_counts() -> list[Check]:
                 lambda z: float(stats.norm.sf(z)),
             )
         )
-        checks.append(
-            Check(
-                ("5.13", category, "z"),
-                "Eq 5.1 from the pinned counts",
-                (),
-                lambda c1=c1, c2=c2: difference_of_proportions(c1, 40, c2, 40).z,
-            )
-        )
+    # Not checked: the z values from the pinned counts (Eq 5.1). The counts were solved from
+    # those very z values, so agreement could not fail; the counts are the z values' input
+    # to the checks of Tables 5.6 and 5.7 above, which they can fail.
     return checks
 
 

@@ -2,7 +2,8 @@
 
 Kinds (../DESIGN.md section 7): ``derived`` from the thesis's own other numbers (each
 check evaluated over the rounding intervals of its inputs, like statcheck); ``data`` from
-the input data; ``by-construction`` where the synthetic cohort was calibrated to it. A
+the input data; ``by-construction`` where the synthetic cohort was calibrated to it;
+``setting`` for a value copied from the config (never a match of any kind). A
 derived number is internally inconsistent when no check that recomputes it agrees.
 """
 
@@ -219,7 +220,9 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         "from the thesis's own other numbers, over the rounding intervals of the inputs "
         "(evidence about the thesis itself); `data` = from the input data "
         "(evidence only when the data is real); `by-construction` = the synthetic "
-        "cohort was calibrated to it (no evidence); `none` = nothing recomputes it yet. A number "
+        "cohort was calibrated to it (no evidence); `setting` = a value the config sets, "
+        "printed beside the thesis's (no evidence, never a match); `none` = nothing "
+        "recomputes it yet. A number "
         "counts once per kind, as a match if any method of that kind matches.",
         "",
         "## Summary",

@@ -1,0 +1,70 @@
+"""The ledger counts nothing that cannot fail: calibration is by-construction wherever it
+happens, config values are settings, and no derived check confirms its own input."""
+
+import pandas as pd
+import pytest
+import yaml
+
+from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
+from pipeline.reproduction.derived import checks
+from tests.conftest import ROOT
+
+
+@pytest.fixture(scope="module")
+def reported():
+    return read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
+
+
+@pytest.fixture(scope="module")
+def targets():
+    return yaml.safe_load((ROOT / "config" / "synthetic_targets.yaml").read_text())
+
+
+def _tables_named(node, found=None):
+    """Every thesis table a calibration target names (its `table`)."""
+    found = set() if found is None else found
+    for value in node.values():
+        if isinstance(value, dict):
+            if "table" in value:
+                found.add(value["table"])
+            _tables_named(value, found)
+    return found
+
+
+def _echo(reported: pd.DataFrame, table: str) -> pd.DataFrame:
+    """Values that reproduce every printed number of the table (what calibration gives)."""
+    rows = reported[(reported["table"] == table) & reported["value"].notna()]
+    return rows[["row", "column", "value"]]
+
+
+def test_every_calibrated_number_is_by_construction(reported, targets):
+    # Table 6.3's 48 PeRDITA means and SDs were labelled data: the class must not come back.
+    for table in sorted(_tables_named(targets)):
+        rows = calibrated_rows(targets, table)
+        compared = compare(reported, table, _echo(reported, table), rows)
+        matched_as_data = compared[(compared.kind == "data") & (compared.verdict == "match")]
+        calibrated = matched_as_data[
+            matched_as_data["row"].str.split("/").str[0].isin(rows | {"*"})
+        ]
+        assert calibrated.empty, (table, calibrated[["row", "column"]].to_dict("records"))
+    six_three = compare(reported, "6.3", _echo(reported, "6.3"), calibrated_rows(targets, "6.3"))
+    assert len(six_three) == 48 and set(six_three.kind) == {"by-construction"}
+
+
+def test_a_config_value_printed_in_a_table_is_a_setting_not_a_match(reported):
+    for table in ("5.10", "6.8"):
+        compared = compare(reported, table, _echo(reported, table))
+        rope = compared[compared.column == "rope"]
+        assert len(rope) >= 3
+        assert set(rope.kind) == {"setting"} and set(rope.verdict) == {"setting"}
+        assert not (compared[compared.column != "rope"].kind == "setting").any()
+
+
+def test_no_derived_check_recomputes_the_numbers_its_inputs_were_solved_from():
+    # Table 5.13's counts were solved from its z values: they may check other tables
+    # (5.6, 5.7), never those z values again.
+    for check in checks():
+        if "Table 5.13's z values pin" in check.method:
+            assert check.target[0] != "5.13", check
+    targets = {c.target for c in checks()}
+    assert not {t for t in targets if t[0] == "5.13" and t[2] == "z"}
