@@ -285,14 +285,17 @@ def check_consistency(tables: dict[str, pd.DataFrame], paths: dict[str, Path]) -
 def check_sampling_rate(samples: pd.DataFrame, path: Path, rate_hz: float) -> None:
     """Each track's median sample step is 1/rate_hz (within 5 %): a log recorded at
     another rate would be downsampled and fitted on the wrong time base (Section 4.1)."""
-    step = samples.groupby(["group", "trial", "agent"], sort=False)["t"].diff()
-    median = step.groupby([samples["group"], samples["trial"], samples["agent"]]).median()
+    keys = ["group", "trial", "agent"]
+    step = samples.groupby(keys, sort=False)["t"].diff()
+    median = step.groupby([samples[k] for k in keys], sort=False).median()
     off = median[(median - 1 / rate_hz).abs() > 0.05 / rate_hz]
     if not off.empty:
         tracks = ", ".join(f"{g}/{t}/{a}" for g, t, a in off.index[:5])
         more = " ..." if len(off) > 5 else ""
+        rows = np.flatnonzero(pd.MultiIndex.from_frame(samples[keys]).isin(off.index))
         raise InputError(
-            f"{path}: column 't': {len(off)} tracks ({tracks}{more}) are sampled every "
+            f"{path}: column 't': {rows_text(rows)}: {len(off)} tracks "
+            f"({tracks}{more}) are sampled every "
             f"{off.iloc[0] * 1000:.3g} ms; expected {1000 / rate_hz:g} ms "
             f"(config motion.rate_hz {rate_hz:g}): resample the logs or set the rate"
         )
