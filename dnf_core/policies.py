@@ -18,6 +18,7 @@ trials run together: one call replays P x T trials.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -188,6 +189,29 @@ def read_decisions(activation: np.ndarray, blocks: np.ndarray, present: np.ndarr
     return np.where(best == NO_DECISION, NO_BLOCK, best + 1)
 
 
+def _stepped(
+    params: dict[str, np.ndarray],
+    scenes: Scenes,
+    substeps: int,
+    stimuli: StimulusSettings,
+    dtype: type,
+) -> Iterator[tuple[int, int, Simulation]]:
+    """The policy field run over the scenes' samples, one parameter set per entry of params:
+    (sample, substep, simulation) after every step, for replay and policy_activation."""
+    clock = SampleClock()
+    sim = Simulation(
+        table_field(params, scenes, clock, stimuli),
+        n_sets=len(params["tau"]),
+        n_trials=scenes.n_trials,
+        dtype=dtype,
+    )
+    for sample in range(scenes.n_samples):
+        clock.sample = sample
+        for k in range(substeps):
+            sim.step()
+            yield sample, k, sim
+
+
 def replay(
     params: dict[str, np.ndarray],
     scenes: Scenes,
@@ -197,22 +221,13 @@ def replay(
 ) -> np.ndarray:
     """Predicted block (1..K, or NO_BLOCK) per parameter set, trial and sample: (P, T, S)."""
     params = _as_sets(params)
-    clock = SampleClock()
     n_sets = len(params["tau"])
-    sim = Simulation(
-        table_field(params, scenes, clock, stimuli),
-        n_sets=n_sets,
-        n_trials=scenes.n_trials,
-        dtype=dtype,
-    )
     predictions = np.full((n_sets, scenes.n_trials, scenes.n_samples), NO_BLOCK, dtype=np.int8)
-    for sample in range(scenes.n_samples):
-        clock.sample = sample
-        for _ in range(substeps):
-            sim.step()
-        predictions[..., sample] = read_decisions(
-            sim.get("u", "activation"), scenes.blocks, scenes.present[:, sample]
-        )
+    for sample, k, sim in _stepped(params, scenes, substeps, stimuli, dtype):
+        if k == substeps - 1:
+            predictions[..., sample] = read_decisions(
+                sim.get("u", "activation"), scenes.blocks, scenes.present[:, sample]
+            )
     return predictions
 
 
@@ -226,16 +241,9 @@ def policy_activation(
     """The activation of one trained policy field after every step, (T, S * substeps,
     *shape): what the negotiation layer rides on (`dnf_core.negotiation`)."""
     params = {k: v[:1] for k, v in _as_sets(params).items()}
-    clock = SampleClock()
-    sim = Simulation(
-        table_field(params, scenes, clock, stimuli), n_trials=scenes.n_trials, dtype=dtype
-    )
     out = np.empty((scenes.n_trials, scenes.n_samples * substeps, *scenes.shape), dtype=dtype)
-    for sample in range(scenes.n_samples):
-        clock.sample = sample
-        for k in range(substeps):
-            sim.step()
-            out[:, sample * substeps + k] = sim.get("u", "activation")[0]
+    for sample, k, sim in _stepped(params, scenes, substeps, stimuli, dtype):
+        out[:, sample * substeps + k] = sim.get("u", "activation")[0]
     return out
 
 
