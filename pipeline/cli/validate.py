@@ -11,7 +11,7 @@ from pipeline.ingest.hrc import SCHEMAS as HRC_SCHEMAS
 from pipeline.ingest.hrc import read_validated
 from pipeline.ingest.hrc_design import check_hrc_design
 from pipeline.ingest.motion import check_sampling_rate, log_paths, read_motion_logs, write_parquet
-from pipeline.ingest.sources import KINDS, source_record, write_sources
+from pipeline.ingest.sources import DATA_KINDS, source_record, write_sources
 
 
 def _write_copies(out: Path, tables: dict, records: list[dict]) -> None:
@@ -59,8 +59,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--characters", required=True, help="hrc_characters.csv")
     p.add_argument("--questionnaire", required=True, help="questionnaire_items.csv")
     p.add_argument("--interviews", required=True, help="interviews.csv")
-    p.add_argument("--kind", choices=KINDS, required=True, help="source of the two HRC tables")
-    p.add_argument("--interviews-kind", choices=KINDS, required=True, help="their source")
+    p.add_argument("--kind", choices=DATA_KINDS, required=True, help="source of the two HRC tables")
+    p.add_argument("--interviews-kind", choices=DATA_KINDS, required=True, help="their source")
     p.add_argument("--out-dir", required=True, help="typed copies and sources.json go here")
     p.set_defaults(func=_hrc)
 
@@ -70,6 +70,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--experiment", required=True, help="individual or dyadic")
     p.add_argument("--logs", required=True, help="directory with the four Parquet tables")
     p.add_argument("--rate-hz", type=float, required=True, help="the logs' sampling rate")
-    p.add_argument("--kind", choices=KINDS, required=True, help="source of the logs")
+    p.add_argument("--kind", choices=DATA_KINDS, required=True, help="source of the logs")
     p.add_argument("--out-dir", required=True, help="typed copies and sources.json go here")
     p.set_defaults(func=_motion)

@@ -15,8 +15,9 @@ from pipeline.io import sha256, write_text
 
 # Data are real or simulated (the calibrated cohort, or closed-loop sessions); reference
 # files (the thesis's printed numbers, the synthetic targets) are what data are compared to.
-KINDS = ("synthetic", "closed-loop", "real", "reference")
 SIMULATED = ("synthetic", "closed-loop")
+DATA_KINDS = (*SIMULATED, "real")
+KINDS = (*DATA_KINDS, "reference")
 
 
 def source_record(role: str, path: Path | str, kind: str, rows: int | None) -> dict:
