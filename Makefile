@@ -15,7 +15,7 @@ SNAKEMAKE := SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --cores $(CORES
 
 $(STAMP): pyproject.toml requirements.lock
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --constraint requirements.lock --editable '.[dev]' \
+	$(BIN)/python -m pip install --quiet --constraint requirements.lock --editable '.[dev,ann]' \
 	  --config-settings editable_mode=compat  # the project root on sys.path: plugins are found
 	touch $(STAMP)
 

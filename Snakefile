@@ -26,6 +26,7 @@ include: "pipeline/rules/inputs.smk"
 include: "pipeline/rules/hrc.smk"
 include: "pipeline/rules/motion.smk"
 include: "pipeline/rules/chapter4.smk"
+include: "pipeline/rules/ann.smk"
 include: "pipeline/rules/closed_loop.smk"
 include: "pipeline/rules/tables.smk"
 

@@ -64,6 +64,27 @@ chapter4:
     reference: {tau: 8, h: -3, c_e: 25, s_e: 3, c_i: 20, s_i: 8, beta: 3, c_gi: -0.1, s_w: 4}
     profile: {optimizer: ga, population: 32, max_generations: 10, stall_generations: 50}
 
+# Section 4.10: the MLP and the LSTM network beside the DNF (Tables 4.4-4.5), on the DNF's
+# samples and split. A profile is a budget: "quick" (the default and CI's) a small search and
+# few runs, said in the tables' notes; "thesis" the thesis's (500 searched combinations,
+# 5 folds, 10 runs). Keras on JAX, CPU (the `ann` extra, which `make` installs).
+ann:
+  profile: quick
+  profiles:
+    quick: {runs: 2, max_epochs: 30, search: {iterations: 4, folds: 3, max_epochs: 15}}
+    thesis: {runs: 10, max_epochs: 500, search: {iterations: 500, folds: 5, max_epochs: 500}}
+  patience: 20                         # epochs without a better validation accuracy
+  validation_share: 0.1                # of the training trials, held out for early stopping
+  # the MLP's search grid (hidden layers, nodes, L2 penalty, dropout, batch); the thesis's
+  # result, h 4, d 64, l2 0.01, dropout 0.2, batch 512, is one of its points
+  mlp_space:
+    layers: [1, 2, 3, 4]
+    nodes: [16, 32, 64, 128]
+    l2: [0.0001, 0.001, 0.01]
+    dropout: [0.0, 0.1, 0.2, 0.3]
+    batch: [128, 256, 512]
+  lstm: {units: [50, 50], dense: 64, dropout: 0.25, window: 8, batch: 512}   # the thesis's
+
 # Closed-loop HRC sessions (Chapter 5): the fitted architecture acts as the robot (the
 # Colour and Distance integrator and its negotiation layer, replicate 1), beside a
 # simulated person and a wizard. Their objective measures are data of the simulation, not

@@ -25,3 +25,7 @@ chapter4:
 closed_loop:
   participants: 6
   power: {resamples: 50}
+
+ann:
+  profiles:
+    quick: {max_epochs: 3, search: {iterations: 2, folds: 2, max_epochs: 2}}

@@ -1,6 +1,6 @@
-# The thesis GA budget for the Chapter 4 fits (Section 4.6) and for the parameter
-# recovery, over config/config.yaml, from the search box (no pinned start, as the thesis
-# fitted), two threads per fit:
+# The thesis GA budget for the Chapter 4 fits (Section 4.6), for the parameter recovery
+# and for the MLP and LSTM runs (Section 4.10), over config/config.yaml; the GA starts from
+# the search box (no pinned start, as the thesis fitted), two threads per fit:
 #   snakemake --cores 2 --logger hrc-console --configfile config/thesis_profile.yaml
 chapter4:
   profile: thesis
@@ -8,3 +8,5 @@ chapter4:
   threads: 2
   recovery:
     profile: {population: 200, max_generations: 1000}
+ann:
+  profile: thesis

@@ -28,14 +28,15 @@ def validate(config: Mapping, source: str) -> None:
         key = ".".join(str(p) for p in err.absolute_path) or "(top level)"
         expected = err.schema.get("description") or _expected(err)
         lines.append(f"{source}: key {key!r}: {err.message}; expected {expected}")
-    if not errors:  # what a JSON schema cannot say: the chosen GA profile must be defined
-        section = config.get("chapter4", {})
-        if section.get("profile") not in section.get("profiles", {}):
-            lines.append(
-                f"{source}: key 'chapter4.profile': {section.get('profile')!r} is not defined; "
-                f"expected one of {sorted(section.get('profiles', {}))}"
-            )
-        start = section.get("start")
+    if not errors:  # what a JSON schema cannot say: the chosen profiles must be defined
+        for name in ("chapter4", "ann"):
+            section = config.get(name, {})
+            if section.get("profile") not in section.get("profiles", {}):
+                lines.append(
+                    f"{source}: key '{name}.profile': {section.get('profile')!r} is not "
+                    f"defined; expected one of {sorted(section.get('profiles', {}))}"
+                )
+        start = config.get("chapter4", {}).get("start")
         if start is not None and not Path(start).is_file():
             lines.append(
                 f"{source}: key 'chapter4.start': {start!r} is not a file; expected a YAML "

@@ -39,6 +39,16 @@ tables:
     rule: chapter4_tables
     reported: ["4.3", "text_4.11"]
     caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants."
+  - id: table_4_4
+    chapter: "4"
+    rule: ann_tables
+    reported: ["4.4"]
+    caption: "The performance of the MLP and the recurrent (LSTM) network per experiment, set and condition: accuracy (0-100%) and its standard deviation over the seeded runs."
+  - id: table_4_5
+    chapter: "4"
+    rule: ann_tables
+    reported: ["4.5"]
+    caption: "Comparing performance of DNF, MLP and RNN in the conditions of the individual and dyadic experiments, beside the nearest-block baseline; bold marks the highest model in each row, not statistical significance (0-100%)."
   - id: table_4_9_correlations
     chapter: "4"
     rule: chapter4_tables

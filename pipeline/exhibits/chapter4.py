@@ -38,7 +38,7 @@ ROWS = {
 SETS = {"train": "Training set", "test": "Test set"}
 
 
-def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> str:
+def printed_cell(reported: pd.DataFrame, table: str, row: str, column: str) -> str:
     """A number as the thesis prints it ("-" when the reported numbers lack it)."""
     hit = reported[
         (reported["table"] == table) & (reported["row"] == row) & (reported["column"] == column)
@@ -46,7 +46,7 @@ def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> str:
     return hit["printed"].iloc[0] if len(hit) else "-"
 
 
-def _over_replicates(fits: Sequence[FitResult], source: str, part: str) -> dict:
+def over_replicates(fits: Sequence[FitResult], source: str, part: str) -> dict:
     """Mean accuracy over the replicates, the participants' SD (mean over replicates) and
     the SD of the replicates' means."""
     cells = [f.accuracy[source][part] for f in fits]
@@ -60,7 +60,7 @@ def _over_replicates(fits: Sequence[FitResult], source: str, part: str) -> dict:
     }
 
 
-def _sd(value: float | None) -> str:
+def sd_cell(value: float | None) -> str:
     return "-" if value is None else f"{value:.2f}"
 
 
@@ -93,8 +93,8 @@ def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
         for m in models:
             label = MODEL_LABELS[m]
             thesis |= {
-                label: _printed(reported, "4.1", f"model/{part}", m),
-                f"{label} STD": _printed(reported, "4.1", f"model/{part}", f"{m}/sd"),
+                label: printed_cell(reported, "4.1", f"model/{part}", m),
+                f"{label} STD": printed_cell(reported, "4.1", f"model/{part}", f"{m}/sd"),
                 f"{label} seed SD": "-",
                 f"{label} gain over nearest": "-",
             }
@@ -103,13 +103,13 @@ def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
             row = {"Scored by": scorer, "Set": part_label}
             for m in models:
                 label = MODEL_LABELS[m]
-                acc = _over_replicates(fits[m], source, part)
-                nearest = _over_replicates(fits[m], "nearest_block", part)
+                acc = over_replicates(fits[m], source, part)
+                nearest = over_replicates(fits[m], "nearest_block", part)
                 gain = acc["mean"] - nearest["mean"]
                 row |= {
                     label: f"{acc['mean']:.2f}%",
-                    f"{label} STD": _sd(acc["sd"]),
-                    f"{label} seed SD": _sd(acc["seed_sd"]),
+                    f"{label} STD": sd_cell(acc["sd"]),
+                    f"{label} seed SD": sd_cell(acc["seed_sd"]),
                     f"{label} gain over nearest": f"{gain:+.2f}" if source == "model" else "-",
                 }
                 values.append((f"{source}/{part}", m, acc["mean"]))
@@ -136,7 +136,7 @@ def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
         scores = [f.uninstructed for f in fits["distance"]]
         mean = float(np.mean([s["mean"] for s in scores]))
         sd = float(np.mean([s["sd"] for s in scores]))
-        printed = _printed(reported, "text_4.11", "uninstructed/all", "distance")
+        printed = printed_cell(reported, "text_4.11", "uninstructed/all", "distance")
         notes += (
             f"Uninstructed condition scored with the Distance model (all {scores[0]['n']} "
             f"participants, no training): {mean:.2f}% (SD {sd:.2f}); "
@@ -215,22 +215,22 @@ def table_4_3(layers: Fits, reported: pd.DataFrame) -> BuiltTable:
     for system, part_label, source, part in layout:
         row = {"System": system, "Set": part_label}
         for k in ids:
-            acc = _over_replicates(layers[k], source, part)
+            acc = over_replicates(layers[k], source, part)
             label = LAYER_LABELS[k]
             row |= {
                 label: f"{acc['mean']:.2f}%",
-                f"{label} STD": _sd(acc["sd"]),
-                f"{label} seed SD": _sd(acc["seed_sd"]),
+                f"{label} STD": sd_cell(acc["sd"]),
+                f"{label} seed SD": sd_cell(acc["seed_sd"]),
             }
             values.append((f"{source}/{part}", k, acc["mean"]))
         rows.append(row)
     gains = {k: _gain(layers[k]) for k in ids}
     values += [(f"gain/{k}", "points", g) for k, (g, _) in gains.items()]
-    printed = _printed(reported, "text_4.11", "gain/colour", "points")
+    printed = printed_cell(reported, "text_4.11", "gain/colour", "points")
     notes = (
         "Gain of the layer (test set with it minus all data without it), percentage points, "
         "mean (SD over seeds): "
-        + ", ".join(f"{LAYER_LABELS[k]} {g:+.2f} ({_sd(sd)})" for k, (g, sd) in gains.items())
+        + ", ".join(f"{LAYER_LABELS[k]} {g:+.2f} ({sd_cell(sd)})" for k, (g, sd) in gains.items())
         + f". The thesis reports its largest gain, {printed}, for the Colour condition.",
         "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
         "for the colour conditions) applied to each agent, no training on dyadic data; with "
@@ -289,7 +289,7 @@ def demographics_correlations(
                 "Dyads with it": f"{int(flags.sum())}/{len(flags)}",
                 "r": f"{r:.4f}",
                 "p": f"{p:.3f}",
-                "Thesis r": _printed(reported, "4.9", measure, "r"),
+                "Thesis r": printed_cell(reported, "4.9", measure, "r"),
             }
         )
         values.append((measure, "r", r))

@@ -159,3 +159,12 @@ RECOVERY_SETTINGS = {
     "train_share": _CHAPTER4["train_share"],
     "downsample": config["motion"]["downsample"],
 }
+
+# Section 4.10's networks (config ann, its profile resolved to `budget`), on the DNF's split.
+_ANN = config["ann"]
+ANN_SETTINGS = {
+    **{k: v for k, v in _ANN.items() if k != "profiles"},
+    "budget": _ANN["profiles"][_ANN["profile"]],
+}
+ANN_SPLIT = {k: _CHAPTER4[k] for k in ("grid_cell_m", "train_share")}
+ANN_RUNS = [f"results/chapter4/ann/{n}_{e}.json" for n in ("mlp", "lstm") for e in MOTION_EXPERIMENTS]

@@ -102,6 +102,7 @@ rule manifest:
         EXHIBIT_OUTPUTS,
         FIT_INPUTS,
         FITS,
+        ANN_RUNS,
         ALL_RAW_MOTION_LOGS if SYNTHETIC_MOTION else [],
         "reports/ledger.csv",
         "reports/ledger.md",
