@@ -47,7 +47,7 @@ from pipeline.chapter4.ann_features import (  # noqa: E402
 )
 
 N_CLASSES = 8  # no block (0) and blocks 1-7: the labels of dnf_core.policies
-keras.config.disable_interactive_logging()  # no per-batch bars in job logs (pipeline.progress)
+keras.config.disable_interactive_logging()  # Keras messages to the job log (stderr), not stdout
 
 
 @dataclass(frozen=True)
@@ -88,8 +88,16 @@ def lstm(X, y, units: list[int], dense: int, dropout: float) -> keras.Model:
     return _compiled(inputs, outputs)
 
 
+class _QuietModel(keras.Model):
+    """A functional model whose predict draws no progress bar: Keras's bar writes to stdout
+    even with interactive logging off, and scikit-learn's wrapper cannot pass verbose=0."""
+
+    def predict(self, x, verbose=0, **options):
+        return super().predict(x, verbose=verbose, **options)
+
+
 def _compiled(inputs, outputs) -> keras.Model:
-    model = keras.Model(inputs, outputs)
+    model = _QuietModel(inputs, outputs)
     model.compile(optimizer="adam", loss="categorical_crossentropy", metrics=["accuracy"])
     return model
 
@@ -144,7 +152,7 @@ def train_and_predict(
         shuffle=True,
         verbose=0,
     )
-    predicted = model.predict(X, batch_size=4096, verbose=0).argmax(axis=1)
+    predicted = model.predict(X, batch_size=4096).argmax(axis=1)
     return predictions_grid(scenes, t, s, predicted), len(history.history["loss"])
 
 
