@@ -37,14 +37,15 @@ dry-run: $(STAMP)  ## the jobs a run would do now, and why
 ci-run: $(STAMP)  ## a real run on the small test config (an overlay of config/config.yaml)
 	$(SNAKEMAKE) --configfile config/test.yaml
 
-check-reproducible: $(STAMP)  ## the test config twice from scratch: manifests must be identical
+# The second run is SIGKILLed in the middle of a GA fit and resumed by the same command.
+check-reproducible: $(STAMP)  ## the test config twice from scratch (one killed and resumed): manifests must be identical
 	$(MAKE) --no-print-directory clean
 	$(SNAKEMAKE) --configfile config/test.yaml
 	cp reports/manifest.sha256 .manifest.first-run
 	$(MAKE) --no-print-directory clean
-	$(SNAKEMAKE) --configfile config/test.yaml
+	scripts/kill-and-resume $(SNAKEMAKE) --configfile config/test.yaml
 	diff .manifest.first-run reports/manifest.sha256
-	@echo "two runs from scratch: identical manifests ($$(wc -l < reports/manifest.sha256) files)"
+	@echo "two runs from scratch, the second killed and resumed: identical manifests ($$(wc -l < reports/manifest.sha256) files)"
 	rm -f .manifest.first-run
 
 jb-table: $(STAMP)  ## regenerate analysis/data/jb_critical_values.csv (about 2 minutes)

@@ -71,7 +71,7 @@ chapter4:
 ann:
   profile: quick
   profiles:
-    quick: {runs: 2, max_epochs: 30, search: {iterations: 4, folds: 3, max_epochs: 15}}
+    quick: {runs: 2, max_epochs: 20, search: {iterations: 3, folds: 3, max_epochs: 10}}
     thesis: {runs: 10, max_epochs: 500, search: {iterations: 500, folds: 5, max_epochs: 500}}
   patience: 20                         # epochs without a better validation accuracy
   validation_share: 0.1                # of the training trials, held out for early stopping
