@@ -213,7 +213,7 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         ],
     )
     lines = [
-        "# Reproduction ledger: Chapters 5-6 and Appendix A",
+        "# Reproduction ledger: Chapters 4-6 and Appendix A",
         "",
         f"Data: {data_label}. Every number the thesis prints "
         "(data/reported/thesis_numbers.csv) beside what recomputes it. Kinds: `derived` = "

@@ -243,3 +243,21 @@ def test_a_degenerate_proportion_is_na_with_its_reason_not_a_crash(measures):
     assert any("pooled proportion is 0 or 1" in note for note in built.notes)
     assert "no_conflicts" not in set(built.values["row"])
     assert (built.display["z"] != "n/a").sum() >= 1  # the other rows are still computed
+
+
+def test_a_zero_rope_is_a_valid_setting_and_leaves_two_tails(data, root):
+    from pipeline import config as pipeline_config
+
+    base = yaml.safe_load((root / "config/config.yaml").read_text())
+    base["bayes"]["rope"] = dict.fromkeys(base["bayes"]["rope"], 0)
+    pipeline_config.validate(base, "config with rope 0")  # raises InputError if refused
+    values = build(
+        registry.entry("table_5_10"),
+        data,
+        0.05,
+        {**BAYES, "x": "negotiation", "rope": base["bayes"]["rope"]},
+    )
+    got = values.values.set_index(["row", "column"])["value"]
+    for measure in BAYES["rope"]:
+        assert got[(measure, "negligible")] == 0
+        assert got[(measure, "model_better")] + got[(measure, "human_better")] == pytest.approx(1)
