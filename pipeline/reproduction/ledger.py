@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.consistency import implied_correlation
+from analysis.granularity import check_mean_sd
 from pipeline.reproduction.derived import DF_ERROR, EXP1, EXP1_SUBJECTIVE_ANOVA, EXP2, Check, checks
 from pipeline.reproduction.match import agrees, tolerance
 
@@ -22,6 +23,19 @@ DZ_SOURCES = (
     ("5.1", "5.2", EXP1, ("robot_task_share", "completion_time", "conflicts")),
     ("5.6", "5.7", EXP2, ("robot_task_share", "completion_time", "conflicts")),
     ("5.8", "5.9", EXP2, tuple(EXP1_SUBJECTIVE_ANOVA)),
+)
+# Printed means and SDs of values on a grid: (table, row, mean and SD columns, n, values
+# per unit). Conflicts are whole counts per participant (Sections 5.5.1-5.5.2: 40 per
+# condition; the text of 5.9: the 12 who had no negotiation first); Table 6.4's are each
+# participant's mean over 3 trials, 16 participants (Section 6.4).
+GRID_SUMMARIES = (
+    ("5.2", "conflicts", "negotiation/mean", "negotiation/sd", 40, 1),
+    ("5.2", "conflicts", "no_negotiation/mean", "no_negotiation/sd", 40, 1),
+    ("5.7", "conflicts", "negotiation/mean", "negotiation/sd", 40, 1),
+    ("5.7", "conflicts", "wizard/mean", "wizard/sd", 40, 1),
+    ("text_5.9", "conflicts_first_trial_no_negotiation", "mean", "sd", 12, 1),
+    ("6.4", "conflicts", "model/mean", "model/sd", 16, 3),
+    ("6.4", "conflicts", "wizard/mean", "wizard/sd", 16, 3),
 )
 COLUMNS = [
     "table",
@@ -236,6 +250,16 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         "",
         _table(dz_diagnostics(ledger_reported(ledger))),
         "",
+        "## Means and SDs no data can give",
+        "",
+        "Conflicts are whole counts (Table 6.4: a mean of 3 trials' counts), so only some "
+        "means and SDs exist for n participants (GRIM and GRIMMER, exact: "
+        "analysis/granularity.py). Per printed mean and SD, whether any data round to "
+        "them with the sample SD (n - 1, MATLAB's std) and with the population SD (n), "
+        "and the nearest pair that exists when none does.",
+        "",
+        _table(granularity_diagnostics(ledger)),
+        "",
         f"## Internally inconsistent numbers ({len(inconsistent)})",
         "",
         "No derived check reproduces these; the reason shows the closest check.",
@@ -324,4 +348,38 @@ def dz_diagnostics(known: dict) -> pd.DataFrame:
                 "possible": "yes" if -1 <= r <= 1 else "no",
             }
         )
+    return pd.DataFrame(rows)
+
+
+def granularity_diagnostics(ledger: pd.DataFrame) -> pd.DataFrame:
+    """GRIM / GRIMMER of each printed mean and SD of counts (GRID_SUMMARIES), whether or not
+    anything else recomputes them."""
+    rows = ledger.drop_duplicates(["table", "row", "column"]).dropna(subset=["reported"])
+    known = {
+        (r.table, r.row, r.column): (
+            float(r.reported),
+            tolerance(r.printed, r.status, r.reported, r.column),
+        )
+        for r in rows.itertuples(index=False)
+    }
+    rows = []
+    for table, row, mean_key, sd_key, n, per_unit in GRID_SUMMARIES:
+        mean, sd = known.get((table, row, mean_key)), known.get((table, row, sd_key))
+        if mean is None or sd is None:
+            continue
+        record = {
+            "table": table,
+            "row": row,
+            "mean, SD": f"{mean_key.removesuffix('mean').removesuffix('/') or 'all'}: "
+            f"{mean[0]:g}, {sd[0]:g}",
+            "n": f"{n} x 1/{per_unit}" if per_unit > 1 else str(n),
+        }
+        for label, ddof in (("sample SD", 1), ("population SD", 0)):
+            found = check_mean_sd(mean[0], mean[1], sd[0], sd[1], n, per_unit, ddof)
+            record[label] = (
+                "possible"
+                if found.possible
+                else f"impossible (nearest {found.nearest_mean:.4g}, {found.nearest_sd:.4g})"
+            )
+        rows.append(record)
     return pd.DataFrame(rows)

@@ -140,3 +140,15 @@ def test_thesis_chapter_6_numbers():
     assert six.loc[("text_6.6", "order_all", "p"), "recomputed"] == pytest.approx(0.0320, abs=5e-4)
     assert six.loc[("6.8", "completion_time", "negligible"), "verdict"] == "differs"
     assert six.loc[("6.8", "robot_task_share", "negligible"), "verdict"] == "match"
+
+
+def test_the_ledger_names_count_summaries_no_data_can_give():
+    reported = read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
+    built = ledger.build(reported, pd.DataFrame(columns=ledger.COLUMNS))
+    table = ledger.granularity_diagnostics(built).set_index(["table", "mean, SD"])
+    # Table 5.7's wizard conflicts: 40 counts with mean 0.45 have a sample SD of 0.6385 at
+    # the nearest (25 zeros, 12 ones, 3 twos), never 0.63; 0.63 is their population SD
+    wizard = table.loc[("5.7", "wizard: 0.45, 0.63")]
+    assert wizard["sample SD"] == "impossible (nearest 0.45, 0.6385)"
+    assert wizard["population SD"] == "possible"
+    assert table.loc[("5.2", "negotiation: 0.73, 0.78"), "sample SD"] == "possible"
