@@ -349,6 +349,43 @@ def _interview_counts() -> list[Check]:
     return checks
 
 
+# Section 5.9 crosses the interviews' Q2 (preference) with Q3 (more human-like): the size of
+# each preference group it names is Q2's count of that answer (Sections 5.8.1-5.8.2).
+PREFERENCE_GROUPS = {
+    "exp1_prefer_negotiation": ("text_5.8.1", "negotiation"),
+    "exp1_prefer_no_negotiation": ("text_5.8.1", "no_negotiation"),
+    "exp2_prefer_wizard": ("text_5.8.2", "wizard"),
+    "exp2_prefer_negotiation": ("text_5.8.2", "negotiation"),
+    "exp2_no_preference": ("text_5.8.2", "no_preference"),
+}
+
+
+def _interview_crosstab() -> list[Check]:
+    """The group sizes Section 5.9 states against Q2's counts, and its 'total of 25' who
+    preferred the condition they found more human-like against the two groups it sums."""
+    checks = [
+        Check(
+            ("text_5.9", group, "all/count"),
+            f"Q2's count of '{answer}' (Section {table.removeprefix('text_')})",
+            ((table, "Q2", f"{answer}/count"),),
+            lambda n: n,
+        )
+        for group, (table, answer) in PREFERENCE_GROUPS.items()
+    ]
+    checks.append(
+        Check(
+            ("text_5.9", "exp2_preferred_the_more_human_like", "all/count"),
+            "the text's 16 (wizard) + 11 (model) who preferred the one they found human-like",
+            (
+                ("text_5.9", "exp2_prefer_wizard", "human_like_wizard/count"),
+                ("text_5.9", "exp2_prefer_negotiation", "human_like_negotiation/count"),
+            ),
+            lambda wizard, model: wizard + model,
+        )
+    )
+    return checks
+
+
 def checks() -> list[Check]:
     """Every derived check of the thesis's Chapter 5, Chapter 6 and Appendix A numbers."""
     out = []
@@ -356,4 +393,12 @@ def checks() -> list[Check]:
         out += _arithmetic(table)
     for table, (source, measure, conditions) in OBJECTIVE_ANOVA.items():
         out += _from_descriptives(table, source, measure, conditions)
-    return out + _effect_sizes() + _text() + _conflict_counts() + _interview_counts() + _chapter6()
+    return (
+        out
+        + _effect_sizes()
+        + _text()
+        + _conflict_counts()
+        + _interview_counts()
+        + _interview_crosstab()
+        + _chapter6()
+    )

@@ -92,6 +92,11 @@ def test_thesis_ledger_finds_the_known_inconsistencies():
     keys = set(zip(bad.table, bad.row, bad.column, strict=True))
     assert ("5.1", "completion_time", "cohen_d") in keys  # 0.4234 vs pooled d 0.91
     assert ("A.1", "Error", "SS") in keys  # 283250.8 vs 290846 from Table 5.2's SDs
+    # Section 5.9: "32 out of 33 who preferred the layer", but Q2 counts 30 who did; and
+    # "a total of 25" who preferred the more human-like one, but its 16 + 11 make 27
+    assert ("text_5.9", "exp1_prefer_negotiation", "all/count") in keys
+    assert ("text_5.9", "exp2_preferred_the_more_human_like", "all/count") in keys
+    assert ("text_5.9", "exp2_prefer_wizard", "all/count") not in keys  # 20 = Q2's 20
     assert ("5.6", "conflicts/negotiation", "jb_p") in keys  # counts pinned by Table 5.13
     fine = rows[(rows.table == "A.1") & (rows.row == "Columns") & (rows.column == "F")]
     assert "match" in set(fine.verdict)  # F = its own MS ratio
