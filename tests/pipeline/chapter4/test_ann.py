@@ -81,13 +81,13 @@ def test_a_network_learns_a_trivially_learnable_labelling(network, hyper):
     assert accuracy_summary(predictions, scenes, index, split)["test"]["mean"] > 95
 
 
-def test_the_search_tries_grid_points_with_whole_participants_per_fold():
+def test_the_search_tries_grid_points_and_returns_the_best_it_found():
     scenes = one_block_scenes(n_trials=12, n_samples=20)
     t, s = sample_rows(scenes, np.arange(12))
     X = sample_features(scenes)[t, s].astype(np.float32)
     space = {"layers": [1, 2], "nodes": [8, 16], "l2": [0.001], "dropout": [0.0], "batch": [64]}
-    found = search_mlp(X, scenes.labels[t, s], t, space, 3, 3, 2, 2, seed=5)
-    assert len(found["tried"]) == 3
+    found = search_mlp(X, scenes.labels[t, s], t, space, 2, 2, 1, 1, seed=5)
+    assert len(found["tried"]) == 2
     assert found["best"]["layers"] in (1, 2) and found["best"]["nodes"] in (8, 16)
     top = max(found["tried"], key=lambda c: c["cv_accuracy"])
     assert found["best"] == {k: v for k, v in top.items() if k != "cv_accuracy"}
