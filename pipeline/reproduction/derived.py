@@ -386,6 +386,34 @@ def _interview_crosstab() -> list[Check]:
     return checks
 
 
+BAYES_TABLES = {
+    "5.10": ("robot_task_share", "completion_time", "conflicts"),
+    "5.11": (
+        "anthropomorphism",
+        "animacy",
+        "likeability",
+        "perceived_intelligence",
+        "perceived_safety",
+    ),
+    "6.8": ("robot_task_share", "completion_time", "conflicts"),
+}
+
+
+def _bayes_sums() -> list[Check]:
+    """A Bayesian comparison's three probabilities (either side better, or the difference
+    inside the ROPE) partition the posterior: the middle one is 1 minus the other two."""
+    return [
+        Check(
+            (table, measure, "negligible"),
+            "1 minus the two tails printed beside it",
+            ((table, measure, "model_better"), (table, measure, "human_better")),
+            lambda model, human: 1.0 - model - human,
+        )
+        for table, measures in BAYES_TABLES.items()
+        for measure in measures
+    ]
+
+
 def checks() -> list[Check]:
     """Every derived check of the thesis's Chapter 5, Chapter 6 and Appendix A numbers."""
     out = []
@@ -400,5 +428,6 @@ def checks() -> list[Check]:
         + _conflict_counts()
         + _interview_counts()
         + _interview_crosstab()
+        + _bayes_sums()
         + _chapter6()
     )
