@@ -192,8 +192,8 @@ CAR_DF = {  # the text's order ANOVAs of completion time: trial positions as gro
 
 
 def _chapter6() -> list[Check]:
-    """Table 6.6's arithmetic, the text's p from its F (Section 6.6), the text's F against
-    Table 6.6, and Table 6.8's three posterior shares adding up to one."""
+    """Table 6.6's arithmetic, the text's p from its F (Section 6.6) and the text's F against
+    Table 6.6 (Table 6.8's shares: _bayes_sums)."""
     df1, df2 = CAR_DF["order_wizard"]
     checks = _arithmetic("6.6", df1, df2, groups=CAR_TRIALS_PER_CONDITION)
     checks += [_p_of_printed_f("text_6.6", row, *df) for row, df in CAR_DF.items()]
@@ -205,15 +205,6 @@ def _chapter6() -> list[Check]:
             lambda f: f,
         )
     )
-    for measure in ("robot_task_share", "completion_time", "conflicts"):
-        checks.append(
-            Check(
-                ("6.8", measure, "negligible"),
-                "1 - the two other posterior shares",
-                (("6.8", measure, "model_better"), ("6.8", measure, "human_better")),
-                lambda a, b: 1 - a - b,
-            )
-        )
     return checks
 
 

@@ -97,9 +97,10 @@ def test_thesis_ledger_finds_the_known_inconsistencies():
     assert ("text_5.9", "exp1_prefer_negotiation", "all/count") in keys
     assert ("text_5.9", "exp2_preferred_the_more_human_like", "all/count") in keys
     assert ("text_5.9", "exp2_prefer_wizard", "all/count") not in keys  # 20 = Q2's 20
-    # Table 6.8's three probabilities for completion time sum to 1.0000143, not 1
-    assert ("6.8", "completion_time", "negligible") in keys
-    assert ("6.8", "conflicts", "negligible") not in keys  # 1 - 0.0002701 - 2.4007e-05
+    # Table 5.10's robot-task-share shares: 1 - 1.46e-14 - 4.09e-13 prints as 1.0000000000
+    # at the 10 decimals of its 0.9999999999
+    assert ("5.10", "robot_task_share", "negligible") in keys
+    assert ("5.10", "conflicts", "negligible") not in keys  # 1 - 0.00088 - 2.34e-06: 0.999
     assert ("5.6", "conflicts/negotiation", "jb_p") in keys  # counts pinned by Table 5.13
     fine = rows[(rows.table == "A.1") & (rows.row == "Columns") & (rows.column == "F")]
     assert "match" in set(fine.verdict)  # F = its own MS ratio
