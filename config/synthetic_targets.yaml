@@ -52,6 +52,15 @@ interviews:
   exp2:
     Q2: {source: "Section 5.8.2", table: "text_5.8.2", negotiation: 13, wizard: 20, no_preference: 7}
     Q3: {source: "Section 5.8.2", table: "text_5.8.2", negotiation: 17, wizard: 17, no_difference: 6}
+    # Section 5.9 crosses Q2 with Q3 (16 of the 20 who preferred the wizard found it more
+    # human-like, 11 of the 13 for the model, 2 and 1 of the 7 without a preference); with
+    # the counts above that pins every cell (Q2 -> Q3 answers), so the cohort takes it exactly.
+    Q2_by_Q3:
+      source: "Section 5.9 with Section 5.8.2's counts"
+      whole_tables: ["text_5.9"]
+      wizard: {wizard: 16, negotiation: 4, no_difference: 0}
+      negotiation: {negotiation: 11, wizard: 0, no_difference: 2}
+      no_preference: {negotiation: 2, wizard: 1, no_difference: 4}
     Q1_assumed_attitudes:
       negotiation: {Positive: 0.4, Mixed: 0.35, Neutral: 0.15, Negative: 0.1}
       wizard: {Positive: 0.45, Mixed: 0.3, Neutral: 0.15, Negative: 0.1}

@@ -193,16 +193,16 @@ tables:
     builder: interview_crosstab
     dataset: interviews
     experiment: exp1
-    reported: "text_5.8.1"
-    caption: "Preferred condition by the condition found more like a human partner (Section 5.8.1)."
+    reported: ["text_5.8.1", "text_5.9"]
+    caption: "Preferred condition by the condition found more like a human partner (Sections 5.8.1 and 5.9)."
   - id: table_interviews_exp2
     chapter: "5"
     label: "Interview answers, Experiment 2"
     builder: interview_crosstab
     dataset: interviews
     experiment: exp2
-    reported: "text_5.8.2"
-    caption: "Preferred condition by the condition found more like a human partner (Section 5.8.2)."
+    reported: ["text_5.8.2", "text_5.9"]
+    caption: "Preferred condition by the condition found more like a human partner (Sections 5.8.2 and 5.9)."
   - id: table_time_per_block_exp1
     chapter: "5"
     label: "Time per block, first and last character, Experiment 1"

@@ -39,8 +39,12 @@ def _table(args: argparse.Namespace) -> None:
     write_table(args.id, built, args.data_label, Path(args.prefix))
     targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
     reported = read_reported(args.reported)
-    constructed = calibrated_rows(targets, entry["reported"], tuple(args.simulated))
-    write_csv(args.comparison, compare(reported, entry["reported"], built.values, constructed))
+    keys = entry["reported"] if isinstance(entry["reported"], list) else [entry["reported"]]
+    compared = [
+        compare(reported, key, built.values, calibrated_rows(targets, key, tuple(args.simulated)))
+        for key in keys
+    ]
+    write_csv(args.comparison, pd.concat(compared, ignore_index=True))
 
 
 def _figure(args: argparse.Namespace) -> None:

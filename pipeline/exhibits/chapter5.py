@@ -131,6 +131,7 @@ def interview_crosstab(
     table = pd.crosstab(q2, q3.reindex(q2.index), margins=True, margins_name="Total")
     records = [("Q2", f"{code}/count", float(n)) for code, n in q2.value_counts().items()]
     records += [("Q3", f"{code}/count", float(n)) for code, n in q3.value_counts().items()]
+    records += _crosstab_records(table.drop(index="Total", columns="Total"), experiment)
     display = table.rename(
         index=lambda c: _codes_label(experiment, c), columns=lambda c: _codes_label(experiment, c)
     )
@@ -145,6 +146,22 @@ def interview_crosstab(
         "columns: Q3 'Which condition was more like working with a human partner?'.",
     )
     return BuiltTable(display, long_values(records), notes)
+
+
+def _crosstab_records(table: pd.DataFrame, experiment: str) -> list[tuple[str, str, float]]:
+    """The Q2-by-Q3 cells as Section 5.9 states them (keys of data/reported, text_5.9): per
+    preference group its size and its Q3 answers, and how many preferred the condition they
+    found more human-like (the diagonal)."""
+    records = []
+    for q2, cells in table.iterrows():
+        group = (
+            f"{experiment}_no_preference" if q2 == "no_preference" else f"{experiment}_prefer_{q2}"
+        )
+        records.append((group, "all/count", float(cells.sum())))
+        records += [(group, f"human_like_{q3}/count", float(n)) for q3, n in cells.items()]
+    diagonal = sum(table.loc[c, c] for c in table.index if c in table.columns)
+    records.append((f"{experiment}_preferred_the_more_human_like", "all/count", float(diagonal)))
+    return records
 
 
 ATTITUDE_COLUMNS = ("Mixed", "Negative", "Neutral", "Positive")  # Table 5.14's A-D

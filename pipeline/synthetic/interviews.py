@@ -3,8 +3,10 @@
 Q2 (which condition was preferred) and Q3 (which was more like a human partner) take
 exactly the counts the text reports; Q1 codes each participant's description of each
 condition with an attitude (Positive, Mixed, Neutral, Negative) drawn from assumed shares,
-because Tables 5.5 and 5.14 are not legible. A participant's Q3 answer follows their Q2
-answer with probability ``agreement`` where the counts leave room (an assumption too).
+because Tables 5.5 and 5.14 are not legible. Where the text pins the Q2-by-Q3 table
+(``Q2_by_Q3``: Experiment 2, Section 5.9) each Q2 group gets exactly its Q3 answers;
+elsewhere a participant's Q3 answer follows their Q2 answer with probability ``agreement``
+where the counts leave room (an assumption too).
 """
 
 from __future__ import annotations
@@ -39,6 +41,23 @@ def _follow(preferences: list[str], likeness: list[str], agreement: float, rng) 
     return [code if code is not None else next(rest) for code in out]
 
 
+def _pinned(preferences: list[str], spec: Mapping, rng) -> list[str]:
+    """Q3 answers giving each Q2 group the cells of spec["Q2_by_Q3"], after checking that
+    the table's margins are Q2's and Q3's counts."""
+    table = {k: v for k, v in spec["Q2_by_Q3"].items() if isinstance(v, Mapping)}
+    rows = {q2: sum(cells.values()) for q2, cells in table.items()}
+    columns: dict[str, int] = {}
+    for cells in table.values():
+        for q3, n in cells.items():
+            columns[q3] = columns.get(q3, 0) + n
+    for name, margin, counts in (("Q2", rows, spec["Q2"]), ("Q3", columns, spec["Q3"])):
+        wanted = {k: v for k, v in counts.items() if k not in ("source", "table") and v}
+        if {k: v for k, v in margin.items() if v} != wanted:
+            raise ValueError(f"Q2_by_Q3 margins {margin} are not the {name} counts {wanted}")
+    answers = {q2: list(rng.permutation(_answers(cells, rows[q2]))) for q2, cells in table.items()}
+    return [str(answers[q2].pop()) for q2 in preferences]
+
+
 def simulate_interviews(
     targets: Mapping[str, Mapping], n_participants: int, agreement: float, seed: int
 ) -> pd.DataFrame:
@@ -49,7 +68,10 @@ def simulate_interviews(
         conditions = HRC_CONDITIONS[experiment]
         spec = targets[experiment]
         preferences = list(rng.permutation(_answers(spec["Q2"], n_participants)))
-        likeness = _follow(preferences, _answers(spec["Q3"], n_participants), agreement, rng)
+        if "Q2_by_Q3" in spec:
+            likeness = _pinned(preferences, spec, rng)
+        else:
+            likeness = _follow(preferences, _answers(spec["Q3"], n_participants), agreement, rng)
         shares = spec["Q1_assumed_attitudes"]
         for p in range(n_participants):
             participant = f"{experiment}_p{p + 1:02d}"

@@ -121,3 +121,34 @@ def test_interview_codes_take_the_reported_counts(targets):
     assert q2.code.value_counts().to_dict() == {"wizard": 20, "negotiation": 13, "no_preference": 7}
     q1 = interviews[interviews.question == "Q1"]
     assert len(q1) == 2 * 2 * 40 and set(q1.code) <= {"Positive", "Mixed", "Neutral", "Negative"}
+
+
+def test_the_interviews_take_section_5_9s_cross_tabulation_and_the_ledger_checks_it(targets, root):
+    from pipeline import registry
+    from pipeline.exhibits.build import build
+    from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
+
+    interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=8)
+    built = build(registry.entry("table_interviews_exp2"), {"interviews": interviews}, 0.05, {})
+    reported = read_reported(root / "data/reported/thesis_numbers.csv")
+    rows = compare(reported, "text_5.9", built.values, calibrated_rows(targets, "text_5.9"))
+    rows = rows[rows["row"].str.startswith("exp2")].set_index(["row", "column"])
+    # the text's 16 of 20, 11 of 13, 2 and 1 of 7: reproduced, and labelled as calibration
+    for key in [
+        ("exp2_prefer_wizard", "human_like_wizard/count"),
+        ("exp2_prefer_negotiation", "human_like_negotiation/count"),
+        ("exp2_no_preference", "human_like_negotiation/count"),
+        ("exp2_no_preference", "human_like_wizard/count"),
+    ]:
+        assert rows.loc[key, "verdict"] == "match" and rows.loc[key, "kind"] == "by-construction"
+    # "a total of 25" cannot be had from the cells the text pins: they make 27
+    total = rows.loc[("exp2_preferred_the_more_human_like", "all/count")]
+    assert total["recomputed"] == 27 and total["verdict"] == "differs"
+
+
+def test_a_cross_tabulation_must_have_the_reported_margins(targets):
+    broken = {**targets["interviews"]}
+    broken["exp2"] = {**broken["exp2"], "Q2_by_Q3": {**broken["exp2"]["Q2_by_Q3"]}}
+    broken["exp2"]["Q2_by_Q3"]["wizard"] = {"wizard": 17, "negotiation": 3, "no_difference": 0}
+    with pytest.raises(ValueError, match="not the Q3 counts"):
+        simulate_interviews(broken, 40, 0.7, seed=8)
