@@ -57,7 +57,8 @@ interviews:
     # the counts above that pins every cell (Q2 -> Q3 answers), so the cohort takes it exactly.
     Q2_by_Q3:
       source: "Section 5.9 with Section 5.8.2's counts"
-      whole_tables: ["text_5.9"]
+      table: "text_5.9"
+      rows: [exp2_prefer_wizard, exp2_prefer_negotiation, exp2_no_preference, exp2_preferred_the_more_human_like]
       wizard: {wizard: 16, negotiation: 4, no_difference: 0}
       negotiation: {negotiation: 11, wizard: 0, no_difference: 2}
       no_preference: {negotiation: 2, wizard: 1, no_difference: 4}

@@ -92,10 +92,11 @@ OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
 
 def calibrated_rows(targets: Mapping, table: str, simulated: tuple[str, ...] = ()) -> set[str]:
     """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
-    reproduces by construction: the keys of target entries that name that table (or list
-    it among their whole_tables). `targets` is the synthetic calibration targets file;
-    the objective measures of the `simulated` experiments come from closed-loop sessions
-    instead, which are data, not calibration."""
+    reproduces by construction: the keys of target entries that name that table, or the
+    rows such an entry lists, or every row where it lists the table among whole_tables.
+    `targets` is the synthetic calibration targets file; the objective measures of the
+    `simulated` experiments come from closed-loop sessions instead, which are data, not
+    calibration."""
 
     def walk(node: Mapping, section: str | None = None):
         for key, value in node.items():
@@ -104,7 +105,7 @@ def calibrated_rows(targets: Mapping, table: str, simulated: tuple[str, ...] = (
             if section in simulated and key in OBJECTIVE:
                 continue
             if value.get("table") == table:
-                yield key
+                yield from value.get("rows", [key])
             if table in value.get("whole_tables", ()):
                 yield ALL_ROWS
             yield from walk(value, section or key)

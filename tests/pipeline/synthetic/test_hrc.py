@@ -131,7 +131,15 @@ def test_the_interviews_take_section_5_9s_cross_tabulation_and_the_ledger_checks
     interviews = simulate_interviews(targets["interviews"], 40, 0.7, seed=8)
     built = build(registry.entry("table_interviews_exp2"), {"interviews": interviews}, 0.05, {})
     reported = read_reported(root / "data/reported/thesis_numbers.csv")
-    rows = compare(reported, "text_5.9", built.values, calibrated_rows(targets, "text_5.9"))
+    calibrated = calibrated_rows(targets, "text_5.9")
+    # only Experiment 2's cross-tabulation is calibration; Section 5.9's other numbers are not
+    assert calibrated == {
+        "exp2_prefer_wizard",
+        "exp2_prefer_negotiation",
+        "exp2_no_preference",
+        "exp2_preferred_the_more_human_like",
+    }
+    rows = compare(reported, "text_5.9", built.values, calibrated)
     rows = rows[rows["row"].str.startswith("exp2")].set_index(["row", "column"])
     # the text's 16 of 20, 11 of 13, 2 and 1 of 7: reproduced, and labelled as calibration
     for key in [
