@@ -273,6 +273,14 @@ def test_an_analysis_edit_reruns_the_tables_not_the_fits(built_checkout):
     assert not planned & {"fit_policy", "fit_negotiation", "synthetic_motion", "synthetic_hrc"}
 
 
+def test_a_comparison_edit_rerenders_the_network_tables_without_retraining(built_checkout):
+    module = built_checkout / "pipeline" / "reproduction" / "compare.py"
+    module.write_text(module.read_text() + "\n")
+    planned = _planned(built_checkout)
+    assert {"ann_tables", "chapter4_tables", "ledger"} <= planned
+    assert not planned & {"ann_search", "fit_ann", "fit_policy", "fit_negotiation"}
+
+
 def test_a_moved_checkout_plans_nothing(built_checkout, tmp_path):
     moved = tmp_path / "elsewhere" / "b"
     moved.parent.mkdir()

@@ -1,5 +1,5 @@
-"""Steps of Section 4.10: the MLP's hyper-parameter search, the MLP and LSTM runs, and
-Tables 4.4-4.5 beside the DNF."""
+"""Steps of Section 4.10 that train: the MLP's hyper-parameter search and the MLP and LSTM
+runs (Tables 4.4-4.5 are rendered by `ann-tables`, in pipeline.cli.chapter4)."""
 
 from __future__ import annotations
 
@@ -7,16 +7,10 @@ import argparse
 import json
 from pathlib import Path
 
-import pandas as pd
-
-from pipeline import progress, registry
-from pipeline.chapter4.result import read_fits
+from pipeline import progress
 from pipeline.chapter4.run import Chapter4Settings
 from pipeline.cli.arguments import json_value
-from pipeline.exhibits.ann import ann_tables
-from pipeline.exhibits.render import write_table
-from pipeline.io import write_csv, write_text
-from pipeline.reproduction.compare import compare, read_reported
+from pipeline.io import write_text
 
 
 def _settings(args: argparse.Namespace) -> Chapter4Settings:
@@ -55,19 +49,6 @@ def _fit(args: argparse.Namespace) -> None:
     write_text(args.out, json.dumps(result, indent=1, sort_keys=True) + "\n")
 
 
-def _tables(args: argparse.Namespace) -> None:
-    runs = [json.loads(Path(p).read_text()) for p in args.runs]
-    search = json.loads(Path(args.search).read_text())
-    fits = read_fits(args.fits)
-    layers = {k.removeprefix("negotiation_"): v for k, v in read_fits(args.layers).items()}
-    reported = read_reported(args.reported)
-    for table_id, built in ann_tables(runs, search, fits, layers, reported).items():
-        write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)
-        keys = registry.entry(table_id)["reported"]
-        compared = pd.concat([compare(reported, key, built.values) for key in keys])
-        write_csv(Path(args.comparisons_dir) / f"{table_id}.csv", compared)
-
-
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--fit-input", required=True, help="results/motion/<experiment>/fit_input.parquet"
@@ -100,14 +81,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--search", required=True, help="the MLP search's JSON (its best is used)")
     _common(p)
     p.set_defaults(func=_fit)
-
-    p = sub.add_parser("ann-tables", help="Tables 4.4 and 4.5 from the runs and the DNF fits")
-    p.add_argument("--runs", nargs="+", required=True, help="fit-ann JSONs")
-    p.add_argument("--search", required=True, help="the MLP search's JSON")
-    p.add_argument("--fits", nargs="+", required=True, help="policy-model fit JSONs")
-    p.add_argument("--layers", nargs="+", required=True, help="negotiation-layer fit JSONs")
-    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
-    p.add_argument("--data-label", required=True, help="data source named in the captions")
-    p.add_argument("--tables-dir", required=True)
-    p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
-    p.set_defaults(func=_tables)

@@ -1,9 +1,11 @@
 """Steps that render Chapter 4's exhibits from the fits: Tables 4.1-4.3, Section 4.9's
-correlations, Figs 3.4 and 4.3-4.5 and a trial animation."""
+correlations, Tables 4.4-4.5 (the networks beside the DNF), Figs 3.4 and 4.3-4.5 and a trial
+animation."""
 
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -12,6 +14,7 @@ from pipeline import registry
 from pipeline.chapter4.result import FitResult, read_fits
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
+from pipeline.exhibits.ann import ann_tables
 from pipeline.exhibits.chapter4 import chapter4_tables
 from pipeline.exhibits.chapter4_figures import kernel_shapes, model_figures
 from pipeline.exhibits.figure_files import save_figure
@@ -21,18 +24,33 @@ from pipeline.io import write_csv
 from pipeline.reproduction.compare import compare, read_reported
 
 
-def _tables(args: argparse.Namespace) -> None:
+def _write(tables: dict, reported: pd.DataFrame, args: argparse.Namespace) -> None:
     """Tables and their comparisons with the printed numbers (kind data: the motion cohort
     is not calibrated to them)."""
-    fits = read_fits(args.fits)
-    layers = {k.removeprefix("negotiation_"): v for k, v in read_fits(args.layers).items()}
-    participants = read_validated_logs(args.dyadic_logs)["participants"]
-    reported = read_reported(args.reported)
-    for table_id, built in chapter4_tables(fits, layers, participants, reported).items():
+    for table_id, built in tables.items():
         write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)
         keys = registry.entry(table_id)["reported"]
         compared = pd.concat([compare(reported, key, built.values) for key in keys])
         write_csv(Path(args.comparisons_dir) / f"{table_id}.csv", compared)
+
+
+def _layers(args: argparse.Namespace) -> dict:
+    return {k.removeprefix("negotiation_"): v for k, v in read_fits(args.layers).items()}
+
+
+def _tables(args: argparse.Namespace) -> None:
+    participants = read_validated_logs(args.dyadic_logs)["participants"]
+    reported = read_reported(args.reported)
+    _write(
+        chapter4_tables(read_fits(args.fits), _layers(args), participants, reported), reported, args
+    )
+
+
+def _ann_tables(args: argparse.Namespace) -> None:
+    runs = [json.loads(Path(p).read_text()) for p in args.runs]
+    search = json.loads(Path(args.search).read_text())
+    reported = read_reported(args.reported)
+    _write(ann_tables(runs, search, read_fits(args.fits), _layers(args), reported), reported, args)
 
 
 def _figures(args: argparse.Namespace) -> None:
@@ -71,6 +89,17 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
     p.set_defaults(func=_tables)
+
+    p = sub.add_parser("ann-tables", help="Tables 4.4 and 4.5 from the network runs and the fits")
+    p.add_argument("--runs", nargs="+", required=True, help="fit-ann JSONs")
+    p.add_argument("--search", required=True, help="the MLP search's JSON")
+    p.add_argument("--fits", nargs="+", required=True, help="policy-model fit JSONs")
+    p.add_argument("--layers", nargs="+", required=True, help="negotiation-layer fit JSONs")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--data-label", required=True, help="data source named in the captions")
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
+    p.set_defaults(func=_ann_tables)
 
     p = sub.add_parser("chapter4-figures", help="Figs 3.4, 4.3-4.5 and a trial animation")
     for name, what in (

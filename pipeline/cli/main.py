@@ -30,7 +30,7 @@ COMMANDS = {
     "rope-sensitivity": "closed_loop",
     "ann-search": "ann",
     "fit-ann": "ann",
-    "ann-tables": "ann",
+    "ann-tables": "chapter4",
     "chapter4-tables": "chapter4",
     "chapter4-figures": "chapter4",
     "motion-summary": "motion",

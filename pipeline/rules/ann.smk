@@ -64,7 +64,7 @@ rule ann_tables:
         outputs_of(registry.of_rule("ann_tables")),
     params:
         label=MOTION_LABEL,
-        code=code("ann"),
+        code=code("chapter4"),
     conda:
         ENV
     log:
