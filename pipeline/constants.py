@@ -91,18 +91,6 @@ def blocks_of(character: str) -> int:
     return len(SEGMENTS_OF_CHARACTER[character])
 
 
-# Printed decimals of (mean, SD) per measure in the thesis's descriptive tables.
-MEASURE_DECIMALS = MappingProxyType(
-    {
-        "completion_time": (1, 2),
-        "robot_task_share": (3, 3),
-        "conflicts": (2, 2),
-        **{dimension: (3, 3) for dimension in GODSPEED_ITEMS},
-        **{dimension: (3, 2) for dimension in PERDITA_ITEMS},  # Table 6.3
-    }
-)
-
-
 @dataclass(frozen=True)
 class Demographics:
     """Section 4.4's summary of one experiment's participants."""

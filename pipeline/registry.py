@@ -55,6 +55,15 @@ def of_rule(rule: str) -> dict[str, dict]:
     return {k: e for k, e in (tables() | figures()).items() if e.get("rule") == rule}
 
 
+def precision_by_id(rule: str) -> dict[str, dict]:
+    """The printed precision (options.precision) of each table a named rule builds."""
+    return {
+        k: e.get("options", {}).get("precision", {})
+        for k, e in of_rule(rule).items()
+        if k in tables()
+    }
+
+
 def compared(entry: Mapping) -> bool:
     """Whether an exhibit has a comparison CSV (a table with printed numbers to set beside
     it; tables of the generic rule always write one)."""

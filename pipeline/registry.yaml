@@ -5,7 +5,9 @@
 # caption: the thesis's caption (for figures built from a trial, the figure adds which);
 # dataset: measures (per-participant measures, the default), interviews, characters or car;
 # label: how exhibits the thesis does not number are titled; options: builder arguments
-# (precision: each printed column's format spec, as the thesis prints it; CSVs keep all digits);
+# (precision: the format spec of each printed quantity, keyed as data/reported keys it, by
+# column or by measure then statistic: ".Nf" rounds half up, "d" is whole, others are Python
+# format specs; as the thesis prints it; CSVs keep all digits. Counts print whole);
 # config_section: config sections whose keys are passed to the builder too (conventions
 # users may change); seeded: the builder also gets the run's seed.
 # rule: the Snakemake rule that builds an entry when it is not the generic `table` or
@@ -30,32 +32,39 @@ tables:
     rule: chapter4_tables
     reported: ["4.1", "text_4.11"]
     caption: "Performance of the policy models for the individual experiment: accuracy per participant, mean and SD (0-100%), beside two baselines on the same participants."
+    # Tables 4.1, 4.3, 4.4 print accuracy as 89.52% and its SD as 3.72
+    options: {precision: &accuracy_precision {accuracy: .2f, sd: .2f, seed_sd: .2f, gain: +.2f}}
   - id: table_4_2
     chapter: "4"
     rule: chapter4_tables
     reported: ["4.2"]
     caption: "DNF parameters of the fitted models: the individual models and the negotiation layer per dyadic condition (widths in field cells, tau in steps)."
+    options: {precision: {parameter: .3f}}  # the thesis's body is not legible: three decimals
   - id: table_4_3
     chapter: "4"
     rule: chapter4_tables
     reported: ["4.3", "text_4.11"]
     caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants."
+    options: {precision: *accuracy_precision}
   - id: table_4_4
     chapter: "4"
     rule: ann_tables
     reported: ["4.4"]
     caption: "The performance of the MLP and the recurrent (LSTM) network per experiment, set and condition: accuracy (0-100%) and its standard deviation over the seeded runs."
+    options: {precision: *accuracy_precision}
   - id: table_4_5
     chapter: "4"
     rule: ann_tables
     reported: ["4.5"]
     caption: "Comparing performance of DNF, MLP and RNN in the conditions of the individual and dyadic experiments, beside the nearest-block baseline; bold marks the highest model in each row, not statistical significance (0-100%)."
+    options: {precision: *accuracy_precision}
   - id: table_4_9_correlations
     chapter: "4"
     rule: chapter4_tables
     reported: ["4.9"]
     label: "Section 4.9 correlations"
     caption: "Correlation of dyad accuracy (with the negotiation layer) with the dyad's demographic differences (Section 4.9)."
+    options: {precision: {r: .4f, p: .3f}}  # Section 4.9 prints r = 0.0323
   - id: table_recovery
     chapter: "4"
     rule: recovery_exhibits
@@ -69,6 +78,9 @@ tables:
     measures: [robot_task_share, completion_time, conflicts]
     reported: "5.1"
     caption: "Jarque-Bera normal distribution test and Cohen d effect size for the objective measures (Experiment 1). H=0 means data has a normal distribution."
+    # JB p and d at four decimals, as Tables 5.1-5.8 print them; H whole; the columns
+    # the thesis does not print (statistic, chi-square p, signed d, d_z) at four too
+    options: {precision: &jb_precision {jb_h: d, jb_p: .4f, cohen_d: .4f, jb_statistic: .4f, jb_p_chi2: .4f, d_signed: .4f, d_z: .4f}}
   - id: table_5_2
     chapter: "5"
     builder: descriptives
@@ -76,6 +88,11 @@ tables:
     measures: [completion_time, robot_task_share, conflicts]
     reported: "5.2"
     caption: "Mean value and standard deviation of the objective measures (Experiment 1)."
+    options:
+      precision:  # Table 5.2: 440.2 (STD=64.18), 0.451 (STD=0.030 printed 0.03), 0.73 (STD=0.78)
+        completion_time: {mean: .1f, sd: .2f}
+        robot_task_share: &share_precision {mean: .3f, sd: .3f}
+        conflicts: &conflicts_precision {mean: .2f, sd: .2f}
   - id: table_5_3
     chapter: "5"
     builder: normality_effect
@@ -83,6 +100,7 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.3"
     caption: "Jarque-Bera normal distribution test and Cohen d effect size for the subjective measures (Experiment 1). H=0 means data has a normal distribution."
+    options: {precision: *jb_precision}
   - id: table_5_4
     chapter: "5"
     builder: descriptives
@@ -90,6 +108,10 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.4"
     caption: "Mean value and standard deviation of the subjective measures of the Godspeed questionnaire (Experiment 1)."
+    options:
+      # Table 5.4's body is not legible: three decimals are this project's choice
+      precision: &godspeed_precision
+        {anthropomorphism: &three {mean: .3f, sd: .3f}, animacy: *three, likeability: *three, perceived_intelligence: *three, perceived_safety: *three}
   - id: table_5_5
     chapter: "5"
     builder: attitudes
@@ -104,6 +126,7 @@ tables:
     measures: [robot_task_share, completion_time, conflicts]
     reported: "5.6"
     caption: "Jarque-Bera normal distribution test and Cohen d effect size for the objective measures (Experiment 2). H=0 means data has a normal distribution."
+    options: {precision: *jb_precision}
   - id: table_5_7
     chapter: "5"
     builder: descriptives
@@ -111,6 +134,11 @@ tables:
     measures: [completion_time, robot_task_share, conflicts]
     reported: "5.7"
     caption: "Mean value and standard deviation of the objective measures (Experiment 2)."
+    options:
+      precision:  # Table 5.7 prints 486.3 and 463.95: the time's mean at the finer of the two
+        completion_time: {mean: .2f, sd: .2f}
+        robot_task_share: *share_precision
+        conflicts: *conflicts_precision
   - id: table_5_8
     chapter: "5"
     builder: normality_effect
@@ -118,6 +146,7 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.8"
     caption: "Jarque-Bera normal distribution test and Cohen d effect size for the subjective measures (Experiment 2). H=0 means data has a normal distribution."
+    options: {precision: *jb_precision}
   - id: table_5_9
     chapter: "5"
     builder: descriptives
@@ -125,6 +154,7 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.9"
     caption: "Mean value and standard deviation of the subjective measures derived from the Godspeed questionnaire (Experiment 2)."
+    options: {precision: *godspeed_precision}  # body not legible either
   - id: table_5_10
     chapter: "5"
     builder: bayes_rope
@@ -133,6 +163,8 @@ tables:
     measures: [robot_task_share, completion_time, conflicts]
     reported: "5.10"
     caption: "Bayesian comparison of the model and human decision-maker for objective measures."
+    # Table 5.10 prints the tails at three significant digits and the negligible share at up to ten
+    options: {precision: &bayes_5_precision {model_better: .3g, negligible: .10g, human_better: .3g, rope: g}}
   - id: table_5_11
     chapter: "5"
     builder: bayes_rope
@@ -141,6 +173,7 @@ tables:
     measures: [anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "5.11"
     caption: "Bayesian comparison of the model and human decision-maker for subjective measures."
+    options: {precision: *bayes_5_precision}  # body not legible: as Table 5.10
   - id: table_bayes_estimation_exp2
     chapter: "5"
     label: "Bayesian estimation of the differences, Experiment 2"
@@ -181,6 +214,7 @@ tables:
     experiment: exp2
     reported: "5.13"
     caption: "The z and p values of the Difference of Proportion test for the number of conflicts (Experiment 2)."
+    options: {precision: {z: .4f, p: .3f, p_two_sided: .3f}}  # -0.2295, 0.591
   - id: table_5_14
     chapter: "5"
     builder: attitudes
@@ -212,6 +246,8 @@ tables:
     experiment: exp1
     reported: "text_5.9"
     caption: "Mean time per block for the first and the last character per condition, with the one-way ANOVA of the two (Section 5.9)."
+    # Section 5.9 prints 11.435 (STD=2.94), 9.538 (STD=1.482), F = 7.16, p<0.0091
+    options: {precision: {time_per_block: {mean: .3f, sd: .3f}, F: .2f, p: .2g}}
   - id: table_within_exp1
     chapter: "5"
     label: "Within-subject re-analysis, Experiment 1"
@@ -250,6 +286,10 @@ tables:
     measures: [collaboration, interaction, robot_perception, acting]
     reported: "none"
     caption: "Mean and standard deviation of the PeRDITA dimensions per condition (each participant's mean over its three trials)."
+    options:
+      # not printed in the thesis: Table 6.3's precision for the same dimensions
+      precision: &perdita_precision
+        {collaboration: &perdita {mean: .3f, sd: .2f}, interaction: *perdita, robot_perception: *perdita, acting: *perdita}
   - id: table_6_3
     chapter: "6"
     builder: car_by_position
@@ -258,6 +298,7 @@ tables:
     measures: [collaboration, interaction, robot_perception, acting]
     reported: "6.3"
     caption: "Mean and standard deviation of subjective measures based on the trial order."
+    options: {precision: *perdita_precision}  # 321.563 (STD=102.55)
   - id: table_6_4
     chapter: "6"
     builder: descriptives
@@ -265,6 +306,11 @@ tables:
     measures: [completion_time, robot_task_share, conflicts]
     reported: "6.4"
     caption: "Mean and standard deviation of the objective measure based on conditions."
+    options:
+      # Table 6.4 prints its cells at 3 to 8 significant digits (54.20833, 5.38, 0.038391704):
+      # six significant digits keep every digit of most cells
+      precision:
+        {completion_time: &six {mean: .6g, sd: .6g}, robot_task_share: *six, conflicts: *six}
   - id: table_6_5
     chapter: "6"
     builder: car_order_anova
@@ -273,7 +319,7 @@ tables:
     measures: [completion_time]
     reported: "text_6.6"
     caption: "ANOVA Table for task completion time based on the order of trials (all six trial positions)."
-    options: {precision: &anova_precision {SS: .6g, df: d, MS: .6g, F: .2f, Prob>F: .6g}}
+    options: {precision: &anova_precision {SS: .6g, df: d, MS: .6g, F: .2f, p: .6g}}
   - id: table_6_6
     chapter: "6"
     builder: car_order_anova
@@ -291,6 +337,10 @@ tables:
     measures: [completion_time, robot_task_share, conflicts]
     reported: "none"
     caption: "Mean and standard deviation of objective measures based on the trial order."
+    options:
+      # not printed in the thesis: Table 6.3's three and two decimals
+      precision:
+        {completion_time: *perdita, robot_task_share: *perdita, conflicts: *perdita}
   - id: table_6_8
     chapter: "6"
     builder: bayes_rope
@@ -299,6 +349,9 @@ tables:
     measures: [robot_task_share, completion_time, conflicts]
     reported: "6.8"
     caption: "Bayesian Comparison for the objective measures."
+    # Table 6.8 prints the tails at seven significant digits (1.680241e-05) and the
+    # negligible share at eight (0.99970587)
+    options: {precision: &bayes_6_precision {model_better: .7g, negligible: .8g, human_better: .7g, rope: g}}
   - id: table_6_9
     chapter: "6"
     builder: bayes_rope
@@ -307,6 +360,7 @@ tables:
     measures: [collaboration, interaction, robot_perception, acting]
     reported: "none"
     caption: "Bayesian Comparison for the subjective measures."
+    options: {precision: *bayes_6_precision}  # body not legible: as Table 6.8
   - id: table_within_car
     chapter: "6"
     label: "Within-subject re-analysis, car assembly"

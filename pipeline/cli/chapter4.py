@@ -41,8 +41,11 @@ def _layers(args: argparse.Namespace) -> dict:
 def _tables(args: argparse.Namespace) -> None:
     participants = read_validated_logs(args.dyadic_logs)["participants"]
     reported = read_reported(args.reported)
+    precision = registry.precision_by_id("chapter4_tables")
     _write(
-        chapter4_tables(read_fits(args.fits), _layers(args), participants, reported), reported, args
+        chapter4_tables(read_fits(args.fits), _layers(args), participants, reported, precision),
+        reported,
+        args,
     )
 
 
@@ -50,7 +53,9 @@ def _ann_tables(args: argparse.Namespace) -> None:
     runs = [json.loads(Path(p).read_text()) for p in args.runs]
     search = json.loads(Path(args.search).read_text())
     reported = read_reported(args.reported)
-    _write(ann_tables(runs, search, read_fits(args.fits), _layers(args), reported), reported, args)
+    precision = registry.precision_by_id("ann_tables")
+    tables = ann_tables(runs, search, read_fits(args.fits), _layers(args), reported, precision)
+    _write(tables, reported, args)
 
 
 def _figures(args: argparse.Namespace) -> None:

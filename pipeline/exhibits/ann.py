@@ -13,8 +13,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from pipeline.exhibits.chapter4 import Fits, over_replicates, printed_cell, sd_cell
-from pipeline.exhibits.table import BuiltTable, long_values
+from pipeline.exhibits.chapter4 import Fits, over_replicates, percent, printed_cell, sd_cell
+from pipeline.exhibits.table import BuiltTable, long_values, spec_for
 
 NETWORK_LABELS = {"mlp": "MLP", "lstm": "RNN (LSTM)"}
 EXPERIMENT_LABELS = {"individual": "Individual", "dyadic": "Dyad"}
@@ -51,9 +51,12 @@ def _lstm(runs: Sequence[Mapping]) -> Mapping:
     return next((r["hyper_parameters"] for r in runs if r["network"] == "lstm"), {})
 
 
-def table_4_4(runs: Sequence[Mapping], search: Mapping, reported: pd.DataFrame) -> BuiltTable:
+def table_4_4(
+    runs: Sequence[Mapping], search: Mapping, reported: pd.DataFrame, precision: Mapping[str, str]
+) -> BuiltTable:
     """Rows (network, experiment, set) with the thesis's printed row above each; columns per
-    condition: accuracy and STD over the runs."""
+    condition: accuracy and STD over the runs, at the registry's precision."""
+    accuracy, sd_spec = spec_for(precision, "accuracy"), spec_for(precision, "sd")
     by_key = {(r["network"], r["experiment"]): r for r in runs}
     rows, values = [], []
     for network, experiment in by_key:
@@ -73,7 +76,7 @@ def table_4_4(runs: Sequence[Mapping], search: Mapping, reported: pd.DataFrame) 
                     label: printed_cell(reported, "4.4", key, condition),
                     f"{label} STD": printed_cell(reported, "4.4", key, f"{condition}/sd"),
                 }
-                ours |= {label: f"{mean:.2f}%", f"{label} STD": sd_cell(sd)}
+                ours |= {label: percent(mean, accuracy), f"{label} STD": sd_cell(sd, sd_spec)}
                 values.append((key, condition, mean))
                 if sd is not None:
                     values.append((key, f"{condition}/sd", sd))
@@ -99,9 +102,12 @@ def _dnf(fits: Fits, layers: Fits, experiment: str, condition: str, part: str) -
     return over_replicates(layers[condition], "with", part)["mean"] if condition in layers else None
 
 
-def table_4_5(runs: Sequence[Mapping], search: Mapping, fits: Fits, layers: Fits) -> BuiltTable:
+def table_4_5(
+    runs: Sequence[Mapping], search: Mapping, fits: Fits, layers: Fits, precision: Mapping[str, str]
+) -> BuiltTable:
     """Rows (experiment, condition, set); columns DNF, MLP, LSTM, nearest block; the
     highest of the three models per row is marked in bold, as in the thesis."""
+    accuracy = spec_for(precision, "accuracy")
     by_key = {(r["network"], r["experiment"]): r for r in runs}
     rows, values = [], []
     for experiment, experiment_label in EXPERIMENT_LABELS.items():
@@ -125,12 +131,12 @@ def table_4_5(runs: Sequence[Mapping], search: Mapping, fits: Fits, layers: Fits
                     "Set": part_label,
                 }
                 for label, value in scores.items():
-                    text = "n/a" if value is None else f"{value:.2f}%"
+                    text = "n/a" if value is None else percent(value, accuracy)
                     row[label] = f"**{text}**" if value is not None and value == best else text
                     if value is not None:
                         column = "dnf" if label == "DNF" else label.split()[0].lower()
                         values.append((key, column, value))
-                row["Nearest block"] = "n/a" if nearest is None else f"{nearest:.2f}%"
+                row["Nearest block"] = "n/a" if nearest is None else percent(nearest, accuracy)
                 if nearest is not None:
                     values.append((key, "nearest_block", nearest))
                 rows.append(row)
@@ -147,10 +153,15 @@ def table_4_5(runs: Sequence[Mapping], search: Mapping, fits: Fits, layers: Fits
 
 
 def ann_tables(
-    runs: Sequence[Mapping], search: Mapping, fits: Fits, layers: Fits, reported: pd.DataFrame
+    runs: Sequence[Mapping],
+    search: Mapping,
+    fits: Fits,
+    layers: Fits,
+    reported: pd.DataFrame,
+    precision: Mapping[str, Mapping[str, str]],
 ) -> dict[str, BuiltTable]:
-    """Tables 4.4 and 4.5 by registry id."""
+    """Tables 4.4 and 4.5 by registry id, each at its printed precision (by id)."""
     return {
-        "table_4_4": table_4_4(runs, search, reported),
-        "table_4_5": table_4_5(runs, search, fits, layers),
+        "table_4_4": table_4_4(runs, search, reported, precision["table_4_4"]),
+        "table_4_5": table_4_5(runs, search, fits, layers, precision["table_4_5"]),
     }

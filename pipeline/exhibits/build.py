@@ -8,7 +8,7 @@ import pandas as pd
 
 from pipeline.constants import HRC_CONDITIONS
 from pipeline.exhibits import chapter5, chapter6
-from pipeline.exhibits.table import BuiltTable
+from pipeline.exhibits.table import BuiltTable, MissingPrecision
 from pipeline.measures.hrc import require_experiment
 
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
@@ -49,4 +49,7 @@ def build(
     frame = data[entry.get("dataset", "measures")]
     require_experiment(frame, experiment)
     kwargs = dict(entry.get("options", {})) | dict(options)
-    return builder(frame, experiment, list(entry.get("measures", [])), alpha, **kwargs)
+    try:
+        return builder(frame, experiment, list(entry.get("measures", [])), alpha, **kwargs)
+    except MissingPrecision as err:
+        raise ValueError(f"pipeline/registry.yaml, entry {entry['id']}: {err.args[0]}") from None

@@ -20,7 +20,7 @@ from dnf_core.negotiation import NEGOTIATION_PARAMETERS
 from dnf_core.policies import PARAMETERS
 from pipeline.chapter4.result import FitResult
 from pipeline.constants import NEGOTIATION_LAYERS
-from pipeline.exhibits.table import BuiltTable, long_values
+from pipeline.exhibits.table import BuiltTable, format_number, long_values, spec_for
 
 Fits = Mapping[str, Sequence[FitResult]]
 MODEL_LABELS = {"distance": "Distance", "colour_distance": "Colour and Distance"}
@@ -60,8 +60,14 @@ def over_replicates(fits: Sequence[FitResult], source: str, part: str) -> dict:
     }
 
 
-def sd_cell(value: float | None) -> str:
-    return "-" if value is None else f"{value:.2f}"
+def sd_cell(value: float | None, spec: str) -> str:
+    """An SD at the registry's spec, "-" where there is none (a single participant or seed)."""
+    return "-" if value is None else format_number(value, spec)
+
+
+def percent(value: float, spec: str) -> str:
+    """An accuracy as the thesis prints it, 89.52%."""
+    return format_number(value, spec) + "%"
 
 
 def _fitted_with(fits: Fits) -> str:
@@ -83,9 +89,12 @@ def _fitted_with(fits: Fits) -> str:
     )
 
 
-def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
+def table_4_1(fits: Fits, reported: pd.DataFrame, precision: Mapping[str, str]) -> BuiltTable:
     """Rows: (scorer, set); per model: accuracy, SD over participants, SD over seeds, and
-    the gain over the nearest-block baseline."""
+    the gain over the nearest-block baseline, each at the registry's precision."""
+    accuracy, sd, seed_sd, gain_spec = (
+        spec_for(precision, k) for k in ("accuracy", "sd", "seed_sd", "gain")
+    )
     rows, values = [], []
     models = [m for m in MODEL_LABELS if m in fits]
     for part, part_label in SETS.items():
@@ -107,10 +116,12 @@ def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
                 nearest = over_replicates(fits[m], "nearest_block", part)
                 gain = acc["mean"] - nearest["mean"]
                 row |= {
-                    label: f"{acc['mean']:.2f}%",
-                    f"{label} STD": sd_cell(acc["sd"]),
-                    f"{label} seed SD": sd_cell(acc["seed_sd"]),
-                    f"{label} gain over nearest": f"{gain:+.2f}" if source == "model" else "-",
+                    label: percent(acc["mean"], accuracy),
+                    f"{label} STD": sd_cell(acc["sd"], sd),
+                    f"{label} seed SD": sd_cell(acc["seed_sd"], seed_sd),
+                    f"{label} gain over nearest": (
+                        format_number(gain, gain_spec) if source == "model" else "-"
+                    ),
                 }
                 values.append((f"{source}/{part}", m, acc["mean"]))
                 if acc["sd"] is not None:
@@ -135,39 +146,41 @@ def table_4_1(fits: Fits, reported: pd.DataFrame) -> BuiltTable:
     if "distance" in fits and fits["distance"][0].uninstructed:
         scores = [f.uninstructed for f in fits["distance"]]
         mean = float(np.mean([s["mean"] for s in scores]))
-        sd = float(np.mean([s["sd"] for s in scores]))
+        spread = float(np.mean([s["sd"] for s in scores]))
         printed = printed_cell(reported, "text_4.11", "uninstructed/all", "distance")
         notes += (
             f"Uninstructed condition scored with the Distance model (all {scores[0]['n']} "
-            f"participants, no training): {mean:.2f}% (SD {sd:.2f}); "
+            f"participants, no training): {percent(mean, accuracy)} "
+            f"(SD {sd_cell(spread, sd)}); "
             f"the thesis reports {printed}.",
         )
         values.append(("uninstructed/all", "distance", mean))
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
-def _parameter_cell(fits: Sequence[FitResult], name: str) -> str:
+def _parameter_cell(fits: Sequence[FitResult], name: str, spec: str) -> str:
     if name not in fits[0].parameters:
         return "-"
     values = np.array([f.parameters[name] for f in fits])
     if len(values) == 1:
-        return f"{values[0]:.3f}"
-    return f"{values.mean():.3f} ({values.std(ddof=1):.3f})"
+        return format_number(values[0], spec)
+    return f"{format_number(values.mean(), spec)} ({format_number(values.std(ddof=1), spec)})"
 
 
-def table_4_2(fits: Fits, layers: Fits) -> BuiltTable:
+def table_4_2(fits: Fits, layers: Fits, precision: Mapping[str, str]) -> BuiltTable:
     """Rows 1-2: the policy models' nine parameters; rows 3-6: the negotiation layers' seven
     (its fields ride on the policies, which keep theirs: no h or s_w of its own). Mean
     (SD over the seeded replicates)."""
+    spec = spec_for(precision, "parameter")
     rows = [
         {"Model": label, "Fitted to": "individual experiment"}
-        | {p: _parameter_cell(fits[m], p) for p in PARAMETERS}
+        | {p: _parameter_cell(fits[m], p, spec) for p in PARAMETERS}
         for m, label in MODEL_LABELS.items()
         if m in fits
     ]
     rows += [
         {"Model": f"Negotiation layer, {label}", "Fitted to": "dyadic experiment"}
-        | {p: _parameter_cell(layers[k], p) for p in PARAMETERS}
+        | {p: _parameter_cell(layers[k], p, spec) for p in PARAMETERS}
         for k, label in LAYER_LABELS.items()
         if k in layers
     ]
@@ -198,10 +211,13 @@ def _gain(fits: Sequence[FitResult]) -> tuple[float, float | None]:
     return float(gains.mean()), (float(gains.std(ddof=1)) if len(gains) > 1 else None)
 
 
-def table_4_3(layers: Fits, reported: pd.DataFrame) -> BuiltTable:
+def table_4_3(layers: Fits, reported: pd.DataFrame, precision: Mapping[str, str]) -> BuiltTable:
     """Rows: with the layer (train, test), without it (all dyads), the nearest-block
     baseline, and the partner field's prediction of the partner's next block with and
     without the layer; a column group per layer. The thesis's body is not in its text."""
+    accuracy, sd, seed_sd, gain_spec = (
+        spec_for(precision, k) for k in ("accuracy", "sd", "seed_sd", "gain")
+    )
     ids = [k for k in LAYER_LABELS if k in layers]
     layout = (
         ("With Negotiation Layer", "Training set", "with", "train"),
@@ -218,9 +234,9 @@ def table_4_3(layers: Fits, reported: pd.DataFrame) -> BuiltTable:
             acc = over_replicates(layers[k], source, part)
             label = LAYER_LABELS[k]
             row |= {
-                label: f"{acc['mean']:.2f}%",
-                f"{label} STD": sd_cell(acc["sd"]),
-                f"{label} seed SD": sd_cell(acc["seed_sd"]),
+                label: percent(acc["mean"], accuracy),
+                f"{label} STD": sd_cell(acc["sd"], sd),
+                f"{label} seed SD": sd_cell(acc["seed_sd"], seed_sd),
             }
             values.append((f"{source}/{part}", k, acc["mean"]))
         rows.append(row)
@@ -230,7 +246,10 @@ def table_4_3(layers: Fits, reported: pd.DataFrame) -> BuiltTable:
     notes = (
         "Gain of the layer (test set with it minus all data without it), percentage points, "
         "mean (SD over seeds): "
-        + ", ".join(f"{LAYER_LABELS[k]} {g:+.2f} ({sd_cell(sd)})" for k, (g, sd) in gains.items())
+        + ", ".join(
+            f"{LAYER_LABELS[k]} {format_number(g, gain_spec)} ({sd_cell(s, seed_sd)})"
+            for k, (g, s) in gains.items()
+        )
         + f". The thesis reports its largest gain, {printed}, for the Colour condition.",
         "Without the layer: the individual models of Table 4.1 (Distance; Colour and Distance "
         "for the colour conditions) applied to each agent, no training on dyadic data; with "
@@ -269,7 +288,7 @@ def dyad_differences(participants: pd.DataFrame) -> pd.DataFrame:
 
 
 def demographics_correlations(
-    layers: Fits, participants: pd.DataFrame, reported: pd.DataFrame
+    layers: Fits, participants: pd.DataFrame, reported: pd.DataFrame, precision: Mapping[str, str]
 ) -> BuiltTable:
     """Pearson (point-biserial) correlation of dyad accuracy with each difference (Section
     4.9): each dyad's accuracy with its condition's layer (trained on the mixed styles),
@@ -287,8 +306,8 @@ def demographics_correlations(
             {
                 "Difference": measure,
                 "Dyads with it": f"{int(flags.sum())}/{len(flags)}",
-                "r": f"{r:.4f}",
-                "p": f"{p:.3f}",
+                "r": format_number(r, spec_for(precision, "r")),
+                "p": format_number(p, spec_for(precision, "p")),
                 "Thesis r": printed_cell(reported, "4.9", measure, "r"),
             }
         )
@@ -301,12 +320,19 @@ def demographics_correlations(
 
 
 def chapter4_tables(
-    fits: Fits, layers: Fits, participants: pd.DataFrame, reported: pd.DataFrame
+    fits: Fits,
+    layers: Fits,
+    participants: pd.DataFrame,
+    reported: pd.DataFrame,
+    precision: Mapping[str, Mapping[str, str]],
 ) -> dict[str, BuiltTable]:
-    """Every Chapter 4 table by registry id, from the individual fits and the layers."""
+    """Every Chapter 4 table by registry id, from the individual fits and the layers;
+    `precision` holds each table's printed precision by id (the registry's)."""
     return {
-        "table_4_1": table_4_1(fits, reported),
-        "table_4_2": table_4_2(fits, layers),
-        "table_4_3": table_4_3(layers, reported),
-        "table_4_9_correlations": demographics_correlations(layers, participants, reported),
+        "table_4_1": table_4_1(fits, reported, precision["table_4_1"]),
+        "table_4_2": table_4_2(fits, layers, precision["table_4_2"]),
+        "table_4_3": table_4_3(layers, reported, precision["table_4_3"]),
+        "table_4_9_correlations": demographics_correlations(
+            layers, participants, reported, precision["table_4_9_correlations"]
+        ),
     }

@@ -1,7 +1,8 @@
 """Builders of the Chapter 5 / Appendix A tables from per-participant measures.
 
 Each has the signature of ``pipeline.exhibits.build``'s builders: (data, experiment,
-measures, alpha, **options) -> BuiltTable.
+measures, alpha, **options) -> BuiltTable. Builders that print numbers take ``precision``,
+the format spec of each printed quantity as the registry states it.
 """
 
 from __future__ import annotations
@@ -22,24 +23,33 @@ from analysis.bayesian import correlated_ttest
 from analysis.bayesian import normalise as normalise_pair
 from analysis.within_subject import holm, paired_comparison
 from pipeline import progress
-from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_DECIMALS, MEASURE_LABELS
+from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.exhibits.table import (
-    ANOVA_PRECISION,
     BuiltTable,
     anova_display,
     anova_records,
-    format_fixed,
+    format_number,
     format_p,
     long_values,
+    mean_and_sd,
+    spec_for,
 )
 from pipeline.measures.hrc import paired_values
 
 
 def normality_effect(
-    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """Tables 5.1, 5.3, 5.6, 5.8: JB H and p per condition, Cohen's d per measure."""
     labels = CONDITION_LABELS[experiment]
+
+    def printed(key: str, value: float) -> str:
+        return format_number(value, spec_for(precision, key))
+
     rows, records, undefined = [], [], []
     for measure in items:
         wide = paired_values(measures, experiment, measure)
@@ -64,19 +74,19 @@ def normality_effect(
                     (f"{measure}/{condition}", "jb_p", jb.p_matlab),
                 ]
                 cells = {
-                    "JB test H": str(jb.h),
-                    "JB test p": format_p(jb.p_matlab, jb.p_bound),
-                    "JB statistic": f"{jb.statistic:.4f}",
-                    "p (chi-square)": f"{jb.p_chi2:.4f}",
+                    "JB test H": printed("jb_h", jb.h),
+                    "JB test p": format_p(jb.p_matlab, jb.p_bound, spec_for(precision, "jb_p")),
+                    "JB statistic": printed("jb_statistic", jb.statistic),
+                    "p (chi-square)": printed("jb_p_chi2", jb.p_chi2),
                 }
             rows.append(
                 row
                 | {"JB test H": cells["JB test H"], "JB test p": cells["JB test p"]}
-                | {"Cohen d effect size": f"{abs(d.value):.4f}" if k == 0 else ""}
+                | {"Cohen d effect size": printed("cohen_d", abs(d.value)) if k == 0 else ""}
                 | {"JB statistic": cells["JB statistic"], "p (chi-square)": cells["p (chi-square)"]}
                 | {
-                    "d (signed)": f"{d.value:.4f}" if k == 0 else "",
-                    "d_z (paired)": f"{dz.value:.4f}" if k == 0 else "",
+                    "d (signed)": printed("d_signed", d.value) if k == 0 else "",
+                    "d_z (paired)": printed("d_z", dz.value) if k == 0 else "",
                 }
             )
     names = list(labels.values())
@@ -93,19 +103,22 @@ def normality_effect(
 
 
 def descriptives(
-    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    precision: Mapping[str, Mapping[str, str]],
 ) -> BuiltTable:
-    """Tables 5.2, 5.4, 5.7, 5.9: mean (STD=sd) per measure and condition."""
+    """Tables 5.2, 5.4, 5.7, 5.9, 6.2, 6.4: mean (STD=sd) per measure and condition."""
     labels = CONDITION_LABELS[experiment]
     rows, records = [], []
     for measure in items:
         wide = paired_values(measures, experiment, measure)
-        dm, ds = MEASURE_DECIMALS[measure]
         row = {"Measure": MEASURE_LABELS[measure]}
         for condition in wide.columns:
             mean, sd = wide[condition].mean(), wide[condition].std(ddof=1)
             records += [(measure, f"{condition}/mean", mean), (measure, f"{condition}/sd", sd)]
-            row[labels[condition]] = f"{format_fixed(mean, dm)} (STD={format_fixed(sd, ds)})"
+            row[labels[condition]] = mean_and_sd(mean, sd, precision, measure)
         rows.append(row)
     notes = (f"Per-participant values, n = {len(wide)} per condition; STD with n-1.",)
     return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
@@ -116,7 +129,7 @@ def anova(
     experiment: str,
     items: list[str],
     alpha: float,
-    precision: Mapping[str, str] = ANOVA_PRECISION,
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """Tables A.1-A.16: MATLAB ``anova1`` table of one measure, conditions as groups,
     each column printed at the registry's precision."""
@@ -260,7 +273,11 @@ def conflict_counts(
 
 
 def conflict_proportions(
-    measures: pd.DataFrame, experiment: str, items: list[str], alpha: float
+    measures: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """Table 5.13: difference-of-proportion z (Eq 5.1-5.2) per conflict count, with the
     upper-tail p the thesis prints and the two-sided p."""
@@ -283,9 +300,11 @@ def conflict_proportions(
         rows.append(
             {
                 "Number of Conflicts": CONFLICT_LABELS.get(category, "more than two"),
-                "z": f"{test.z:.4f}",
-                "p": f"{test.p_upper:.3f}",
-                "p (two-sided)": f"{test.p_two_sided:.3f}",
+                "z": format_number(test.z, spec_for(precision, "z")),
+                "p": format_number(test.p_upper, spec_for(precision, "p")),
+                "p (two-sided)": format_number(
+                    test.p_two_sided, spec_for(precision, "p_two_sided")
+                ),
             }
         )
     labels = CONDITION_LABELS[experiment]
@@ -350,7 +369,11 @@ def within_subject(
 
 
 def time_per_block(
-    characters: pd.DataFrame, experiment: str, items: list[str], alpha: float
+    characters: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """Section 5.9: time per block of the first and the last character of each session, per
     condition, and the one-way ANOVA between them (the text's F = 7.16 and 1.37)."""
@@ -375,10 +398,14 @@ def time_per_block(
         out.append(
             {
                 "Condition": CONDITION_LABELS[experiment][condition],
-                "First character (s/block)": f"{first.mean():.3f} (STD={first.std(ddof=1):.3f})",
-                "Last character (s/block)": f"{final.mean():.3f} (STD={final.std(ddof=1):.3f})",
-                f"F(1, {table.df_error})": f"{table.f:.2f}",
-                "p": f"{table.p:.4g}",
+                "First character (s/block)": mean_and_sd(
+                    first.mean(), first.std(ddof=1), precision, "time_per_block"
+                ),
+                "Last character (s/block)": mean_and_sd(
+                    final.mean(), final.std(ddof=1), precision, "time_per_block"
+                ),
+                f"F(1, {table.df_error})": format_number(table.f, spec_for(precision, "F")),
+                "p": format_number(table.p, spec_for(precision, "p")),
             }
         )
     notes = (
@@ -410,10 +437,11 @@ def bayes_rope(
     runs: int,
     rope: Mapping[str, float],
     lower_is_better: list[str],
+    precision: Mapping[str, str],
     divisor: Mapping[str, float] | None = None,
     normalise_measures: Mapping[str, str] | None = None,
 ) -> BuiltTable:
-    """Tables 5.10 / 5.11: Bayesian correlated t-test of the model against the other
+    """Tables 5.10 / 5.11 / 6.8 / 6.9: Bayesian correlated t-test of the model against the other
     condition with a ROPE, every convention the thesis leaves implicit set in the config
     (``normalise_measures`` names the measures rescaled otherwise than ``normalise``)."""
     conditions = HRC_CONDITIONS[experiment]
@@ -444,13 +472,17 @@ def bayes_rope(
             model_better, other_better = model_higher, model_lower
         values = dict(zip(BAYES_COLUMNS, (model_better, result.p_rope, other_better), strict=True))
         records += [(measure, k, v) for k, v in values.items()] + [(measure, "rope", rope[measure])]
+        printed = {
+            k: format_number(v, spec_for(precision, k))
+            for k, v in (values | {"rope": rope[measure]}).items()
+        }
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Model is better": f"{model_better:.3g}",
-                "Difference is negligible": f"{result.p_rope:.10g}",
-                f"{OTHER_LABEL[experiment]} is better": f"{other_better:.3g}",
-                "ROPE": f"{rope[measure]:g}",
+                "Model is better": printed["model_better"],
+                "Difference is negligible": printed["negligible"],
+                f"{OTHER_LABEL[experiment]} is better": printed["human_better"],
+                "ROPE": printed["rope"],
             }
         )
     exceptions = "".join(

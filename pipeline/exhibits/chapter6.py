@@ -19,12 +19,11 @@ import statsmodels.formula.api as smf
 from analysis import anova1
 from pipeline.constants import CONDITION_LABELS, MEASURE_LABELS
 from pipeline.exhibits.table import (
-    ANOVA_PRECISION,
     BuiltTable,
     anova_display,
     anova_records,
-    format_fixed,
     long_values,
+    mean_and_sd,
 )
 
 SHORT = {"model": "M", "wizard": "H"}  # Table 6.1's letters: H = Wizard of Oz, M = Model
@@ -50,7 +49,7 @@ def by_position(
     experiment: str,
     items: list[str],
     alpha: float,
-    decimals: tuple[int, int] = (3, 2),
+    precision: Mapping[str, Mapping[str, str]],
 ) -> BuiltTable:
     """Tables 6.3 / 6.7: mean (STD) of each measure per trial position, both conditions."""
     rows, records = [], []
@@ -58,9 +57,7 @@ def by_position(
         row = {"Trial": f"T{position}"}
         for measure in items:
             mean, sd = group[measure].mean(), group[measure].std(ddof=1)
-            row[MEASURE_LABELS[measure]] = (
-                f"{format_fixed(mean, decimals[0])} (STD={format_fixed(sd, decimals[1])})"
-            )
+            row[MEASURE_LABELS[measure]] = mean_and_sd(mean, sd, precision, measure)
             records += [
                 (f"{measure}/t{position}", "mean", mean),
                 (f"{measure}/t{position}", "sd", sd),
@@ -79,8 +76,8 @@ def order_anova(
     experiment: str,
     items: list[str],
     alpha: float,
+    precision: Mapping[str, str],
     condition: str | None = None,
-    precision: Mapping[str, str] = ANOVA_PRECISION,
 ) -> BuiltTable:
     """Tables 6.5 / 6.6: MATLAB anova1 of one measure with trial positions as groups, over
     all trials (6.5) or over one condition's trials numbered by their order in it (6.6),

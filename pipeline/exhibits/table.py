@@ -7,6 +7,7 @@ the thesis prints them), and ``values``, the same numbers long and unrounded, ke
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from decimal import ROUND_HALF_UP, Decimal
@@ -42,37 +43,67 @@ def format_fixed(value: float, decimals: int) -> str:
     return str(Decimal(repr(float(value))).quantize(quantum, rounding=ROUND_HALF_UP))
 
 
-def format_p(p: float, bound: str | None = None) -> str:
-    """MATLAB-style p: 4 decimals, the clamps as the thesis prints them (0.5, 1.0000e-03)."""
+def format_number(value: float, spec: str) -> str:
+    """One number at a registry format spec (an entry's ``options.precision``): ".Nf" rounds
+    half up as the thesis prints (``format_fixed``; "+.Nf" signs it), "d" is a whole number,
+    and any other spec is Python's format mini-language (".6g", ".3g")."""
+    fixed = re.fullmatch(r"(\+?)\.(\d+)f", spec)
+    if fixed:
+        text = format_fixed(value, int(fixed.group(2)))
+        return "+" + text if fixed.group(1) and not text.startswith("-") else text
+    return format(int(value) if spec == "d" else float(value), spec)
+
+
+class MissingPrecision(KeyError):
+    """The registry states no printed precision for a quantity a table prints."""
+
+
+def spec_for(precision: Mapping, *keys: str) -> str:
+    """The format spec the registry states for one printed quantity, keyed as
+    data/reported keys it: the column (``jb_p``), or the measure then the statistic."""
+    spec = precision
+    for key in keys:
+        if not isinstance(spec, Mapping) or key not in spec:
+            raise MissingPrecision(f"options.precision states no format for {'/'.join(keys)}")
+        spec = spec[key]
+    return spec
+
+
+def format_p(p: float, bound: str | None, spec: str) -> str:
+    """MATLAB jbtest's p at `spec`, its clamps as the thesis prints them (0.5, 1.0000e-03)."""
     if bound == "upper":
         return "0.5"
     if bound == "lower":
         return "1.0000e-03"
-    return f"{p:.4f}" if p >= 1e-4 else f"{p:.4e}"
+    return format_number(p, spec)
 
 
-# MATLAB anova1's table as Appendix A and Table 6.6 print it: SS, MS and p with six
-# significant digits, F with two decimals (17.03, 205.82), df whole. The registry states it.
-ANOVA_PRECISION = {"SS": ".6g", "df": "d", "MS": ".6g", "F": ".2f", "Prob>F": ".6g"}
+def mean_and_sd(mean: float, sd: float, precision: Mapping, measure: str) -> str:
+    """A "mean (STD=sd)" cell, each number at the precision the registry states for the
+    measure (the thesis prints each measure's mean and SD at their own precision)."""
+    return (
+        f"{format_number(mean, spec_for(precision, measure, 'mean'))} "
+        f"(STD={format_number(sd, spec_for(precision, measure, 'sd'))})"
+    )
+
+
+ANOVA_KEYS = {"Prob>F": "p"}  # anova1's column -> the key data/reported (and precision) use
 
 
 def anova_display(table: pd.DataFrame, precision: Mapping[str, str]) -> pd.DataFrame:
-    """An anova1 table as printed: each column in its format spec, blanks where MATLAB
-    leaves a cell empty; the CSV keeps the full-precision values."""
+    """An anova1 table as printed: each column at the registry's format spec, blanks where
+    MATLAB leaves a cell empty; the CSV keeps the full-precision values."""
     display = table.copy()
-    for col, spec in precision.items():
-        display[col] = [
-            "" if pd.isna(v) else format(int(v) if spec == "d" else float(v), spec)
-            for v in table[col]
-        ]
+    for col in ("SS", "df", "MS", "F", "Prob>F"):
+        spec = spec_for(precision, ANOVA_KEYS.get(col, col))
+        display[col] = ["" if pd.isna(v) else format_number(v, spec) for v in table[col]]
     return display
 
 
 def anova_records(table: pd.DataFrame) -> list[tuple[str, str, float]]:
     """(source, column, value) of a MATLAB anova1 table, Prob>F keyed as p."""
-    keys = {"Prob>F": "p"}
     return [
-        (r["Source"], keys.get(col, col), float(r[col]))
+        (r["Source"], ANOVA_KEYS.get(col, col), float(r[col]))
         for _, r in table.iterrows()
         for col in ("SS", "df", "MS", "F", "Prob>F")
         if not np.isnan(r[col])

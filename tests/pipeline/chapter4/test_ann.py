@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 from dnf_core.policies import Scenes
+from pipeline import registry
 from pipeline.chapter4.ann import Budget, search_mlp, train_and_predict, validation_trials
 from pipeline.chapter4.ann_features import sample_features, sample_rows, windows
 from pipeline.chapter4.fit import accuracy_summary, split_groups
@@ -209,7 +210,7 @@ def test_table_4_4_is_the_mean_and_sd_over_runs_keyed_like_the_printed_numbers(r
                 }
             )
     search = {"search": {"iterations": 1, "folds": 2}, "best": THESIS_MLP}
-    built = table_4_4(runs, search, reported)
+    built = table_4_4(runs, search, reported, registry.precision_by_id("ann_tables")["table_4_4"])
     compared = compare(reported, "4.4", built.values)
     assert len(compared) == 48 and (compared["verdict"] != "not-recomputed").all()
     cell = built.values.set_index(["row", "column"])["value"]

@@ -5,6 +5,7 @@ import pandas as pd
 import pytest
 
 from dnf_core.policies import NO_BLOCK
+from pipeline import registry
 from pipeline.chapter4.fit import (
     most_frequent_block,
     nearest_block,
@@ -191,7 +192,7 @@ def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
         "colour_distance": [_fit({"train": (86.7, 2.94), "test": (86.26, 3.08)})],
     }
     fits["distance"][0].uninstructed = {"mean": 87.78, "sd": 2.0, "n": 9}
-    built = table_4_1(fits, reported)
+    built = table_4_1(fits, reported, registry.precision_by_id("chapter4_tables")["table_4_1"])
     assert built.display.iloc[0]["Distance"] == "89.52%"  # the printed row, from the CSV
     verdicts = compare(reported, "4.1", built.values).set_index(["row", "column"])["verdict"]
     assert verdicts[("model/test", "distance")] == "differs"  # 80 is not 84.69
@@ -199,6 +200,17 @@ def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
     assert len(verdicts) == 8
     text = compare(reported, "text_4.11", built.values)
     assert text[["row", "verdict"]].values.tolist() == [["uninstructed/all", "match"]]
+
+
+def test_table_4_1_prints_at_the_precision_the_registry_states(root):
+    reported = read_reported(root / "data/reported/thesis_numbers.csv")
+    fits = {"distance": [_fit({"train": (89.52, 3.72), "test": (80.0, 4.28)})]}
+    precision = {"accuracy": ".3f", "sd": ".1f", "seed_sd": ".1f", "gain": "+.1f"}
+    recomputed = table_4_1(fits, reported, precision).display.iloc[1]
+    assert recomputed["Distance"] == "89.520%" and recomputed["Distance STD"] == "3.7"
+    assert recomputed["Distance gain over nearest"].startswith("+")
+    with pytest.raises(KeyError, match="gain"):
+        table_4_1(fits, reported, {k: v for k, v in precision.items() if k != "gain"})
 
 
 def test_dyadic_scenes_see_the_partners_next_block_at_the_agents_samples():

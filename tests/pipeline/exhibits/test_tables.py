@@ -1,5 +1,7 @@
 """Table builders agree with the analysis functions; comparison verdicts follow the rules."""
 
+import re
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -9,7 +11,7 @@ from scipy import stats
 from pipeline import config, registry
 from pipeline.exhibits.build import build
 from pipeline.exhibits.render import latex, markdown
-from pipeline.exhibits.table import format_fixed, format_p
+from pipeline.exhibits.table import format_fixed, format_number, format_p
 from pipeline.measures.hrc import car_trials, paired_values, participant_measures
 from pipeline.reproduction.compare import compare, read_reported
 from pipeline.synthetic.car import simulate_car
@@ -46,9 +48,62 @@ def test_format_fixed_rounds_half_up_from_shortest_repr():
 
 
 def test_format_p_prints_matlab_clamps():
-    assert format_p(0.5, "upper") == "0.5"
-    assert format_p(0.001, "lower") == "1.0000e-03"
-    assert format_p(0.02678) == "0.0268"
+    assert format_p(0.5, "upper", ".4f") == "0.5"
+    assert format_p(0.001, "lower", ".4f") == "1.0000e-03"
+    assert format_p(0.02678, None, ".4f") == "0.0268"
+
+
+def test_format_number_reads_registry_specs():
+    assert format_number(2.675, ".2f") == "2.68"  # half up, as the thesis prints
+    assert format_number(30.0, "d") == "30"
+    assert format_number(1.680241e-05, ".7g") == "1.680241e-05"
+    assert format_number(0.1, "g") == "0.1"
+
+
+def _every_spec(precision, spec):
+    return {k: _every_spec(v, spec) if isinstance(v, dict) else spec for k, v in precision.items()}
+
+
+NUMBER = r"-?\d+(?:\.\d+)?(?:e[-+]\d+)?"
+
+
+def test_every_printed_number_follows_the_registry_precision(data, root):
+    """No builder formats a number in code: with every spec of an entry's precision set to
+    nine decimals, every number its table prints has nine decimals (the MATLAB JB clamps,
+    printed as the thesis prints them, aside)."""
+    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    checked = 0
+    for table_id, entry in registry.generic_tables().items():
+        if "precision" not in entry.get("options", {}):
+            continue
+        nine_decimals = _every_spec(entry["options"]["precision"], ".9f")
+        nine = entry | {"options": entry["options"] | {"precision": nine_decimals}}
+        built = build(nine, data, 0.05, registry.run_options(entry, settings))
+        for cell in built.display.astype(str).to_numpy().ravel():
+            parts = re.fullmatch(rf"({NUMBER})(?: \(STD=({NUMBER})\))?", cell)
+            if parts is None or cell in ("0.5", "1.0000e-03"):
+                continue
+            for number in filter(None, parts.groups()):
+                assert re.fullmatch(r"-?\d+\.\d{9}", number), (table_id, cell)
+                checked += 1
+    assert checked > 500
+
+
+def test_a_quantity_without_a_stated_precision_is_named(data):
+    entry = registry.entry("table_5_2")
+    precision = dict(entry["options"]["precision"])
+    del precision["conflicts"]
+    with pytest.raises(ValueError, match=r"table_5_2.*conflicts/mean"):
+        build(entry | {"options": {"precision": precision}}, data, 0.05)
+
+
+def test_descriptives_print_each_measure_at_its_own_precision(data):
+    """Table 5.2 prints time's mean with one decimal and its SD with two."""
+    built = build(registry.entry("table_5_2"), data, 0.05)
+    cell = built.display.set_index("Measure").iloc[0, 0]
+    mean, sd = re.fullmatch(r"(\d+\.\d) \(STD=(\d+\.\d\d)\)", cell).groups()
+    value = built.values.set_index(["row", "column"]).loc[("completion_time", "negotiation/mean")]
+    assert float(mean) == pytest.approx(value["value"], abs=0.05)
 
 
 def test_every_registry_entry_builds_and_renders(data, root):
@@ -290,7 +345,8 @@ def test_anova_tables_print_each_column_at_the_registry_precision(data):
     """Appendix A prints F with two decimals and SS, MS and p with six significant digits;
     the values (and so the CSV) keep every digit."""
     entry = registry.entry("table_A_1")
-    assert entry["options"]["precision"]["F"] == ".2f"
+    precision = entry["options"]["precision"]
+    assert precision["F"] == ".2f" and precision["p"] == ".6g"
     built = build(entry, data, alpha=0.05, options=entry["options"])
     f_printed = built.display.loc[built.display.Source == "Columns", "F"].iloc[0]
     f_value = built.values.set_index(["row", "column"]).loc[("Columns", "F"), "value"]
