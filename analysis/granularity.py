@@ -17,6 +17,33 @@ from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
+class PrintedSummary:
+    """A printed mean and SD of n values >= 0 on a grid of 1/granularity (counts: 1; means
+    of 3 trials' counts: 3), each with the half-unit tolerance of its printed precision;
+    ddof 1 for a sample SD, 0 for a population SD."""
+
+    mean: float
+    mean_tol: float
+    sd: float
+    sd_tol: float
+    n: int
+    granularity: int = 1
+    ddof: int = 1
+
+    def rounds_to(self, mean: float, sd: float) -> bool:
+        """Whether a sample's mean and SD print as these."""
+        return abs(mean - self.mean) <= self.mean_tol + 1e-12 and abs(sd - self.sd) <= (
+            self.sd_tol + 1e-12
+        )
+
+    def largest_value(self) -> int:
+        """The largest value (in units of 1/k) such a sample can hold: one value's squared
+        deviation is at most the sum of them all, (n - ddof) SD^2."""
+        top = self.mean + self.mean_tol + math.sqrt(self.n - self.ddof) * (self.sd + self.sd_tol)
+        return math.floor(self.granularity * top + 1e-9)
+
+
+@dataclass(frozen=True)
 class GranularityCheck:
     """Whether a printed mean and SD can come from n values on a grid of 1/k, and the
     attainable pair nearest to them (in units of each printed number's tolerance)."""
@@ -47,22 +74,14 @@ def _bits(mask: int):
         mask ^= low
 
 
-def check_mean_sd(
-    mean: float,
-    mean_tol: float,
-    sd: float,
-    sd_tol: float,
-    n: int,
-    granularity: int = 1,
-    ddof: int = 1,
-) -> GranularityCheck:
+def check_mean_sd(printed: PrintedSummary) -> GranularityCheck:
     """Can n values >= 0, each a multiple of 1/granularity, have a mean within mean +- mean_tol
     and an SD (ddof 1: sample, 0: population) within sd +- sd_tol?"""
-    k = granularity
+    n, k, ddof = printed.n, printed.granularity, printed.ddof
     scale = n * k
-    low_sum = math.ceil(scale * (mean - mean_tol) - 1e-9)
-    high_sum = math.floor(scale * (mean + mean_tol) + 1e-9)
-    max_units = _largest_value(mean, mean_tol, sd, sd_tol, n, k, ddof)
+    low_sum = math.ceil(scale * (printed.mean - printed.mean_tol) - 1e-9)
+    high_sum = math.floor(scale * (printed.mean + printed.mean_tol) + 1e-9)
+    max_units = printed.largest_value()
     window = range(max(0, min(low_sum, high_sum) - 2), max(low_sum, high_sum) + 3)
     sums = attainable_sums(n, max_units, window.stop - 1)
     best, best_pair = math.inf, (math.nan, math.nan)
@@ -72,42 +91,26 @@ def check_mean_sd(
         for squares in _bits(sums.get(total, 0)):
             variance = (squares - total * total / n) / (k * k * (n - ddof))
             s = math.sqrt(max(variance, 0.0))
-            inside = abs(m - mean) <= mean_tol + 1e-12 and abs(s - sd) <= sd_tol + 1e-12
-            possible |= inside
-            distance = max(abs(m - mean) / mean_tol, abs(s - sd) / sd_tol)
+            possible |= printed.rounds_to(m, s)
+            distance = max(
+                abs(m - printed.mean) / printed.mean_tol, abs(s - printed.sd) / printed.sd_tol
+            )
             if distance < best:
                 best, best_pair = distance, (m, s)
     return GranularityCheck(low_sum <= high_sum, possible, *best_pair)
 
 
-def _largest_value(
-    mean: float, mean_tol: float, sd: float, sd_tol: float, n: int, k: int, ddof: int
-) -> int:
-    """The largest value (in units of 1/k) a sample with this mean and SD can hold: one
-    value's squared deviation is at most the sum of them all, (n - ddof) SD^2."""
-    top = mean + mean_tol + math.sqrt(n - ddof) * (sd + sd_tol)
-    return math.floor(k * top + 1e-9)
-
-
-def samples_with_summary(
-    mean: float,
-    mean_tol: float,
-    sd: float,
-    sd_tol: float,
-    n: int,
-    granularity: int = 1,
-    ddof: int = 1,
-) -> list[tuple[int, ...]]:
+def samples_with_summary(printed: PrintedSummary) -> list[tuple[int, ...]]:
     """Every sample of n values >= 0 on a grid of 1/k whose mean and SD round to the printed
     ones, as counts per value (counts[u] values equal u/k): the samples ``check_mean_sd``
     says exist, listed. Small grids only (it walks the compositions of n)."""
-    max_units = _largest_value(mean, mean_tol, sd, sd_tol, n, granularity, ddof)
+    n, k = printed.n, printed.granularity
     found = []
-    for counts in _compositions(n, max_units + 1):
-        values = [u / granularity for u, c in enumerate(counts) for _ in range(c)]
+    for counts in _compositions(n, printed.largest_value() + 1):
+        values = [u / k for u, c in enumerate(counts) for _ in range(c)]
         m = sum(values) / n
-        s = math.sqrt(max(sum((v - m) ** 2 for v in values) / (n - ddof), 0.0))
-        if abs(m - mean) <= mean_tol + 1e-12 and abs(s - sd) <= sd_tol + 1e-12:
+        s = math.sqrt(max(sum((v - m) ** 2 for v in values) / (n - printed.ddof), 0.0))
+        if printed.rounds_to(m, s):
             found.append(counts)
     return found
 

@@ -30,7 +30,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.bayesian import correlated_ttest, normalise
-from analysis.granularity import pairings, samples_with_summary
+from analysis.granularity import PrintedSummary, pairings, samples_with_summary
 from pipeline.reproduction.derived import BAYES_TABLES, PINNED_CONFLICTS
 from pipeline.reproduction.match import agrees
 
@@ -70,7 +70,9 @@ def pinned_samples(known: Known) -> dict[tuple[str, str], PinnedPairs]:
     for condition in (model, other):
         mean, mean_tol = known[(table, "conflicts", f"{condition}/mean")]
         sd, sd_tol = known[(table, "conflicts", f"{condition}/sd")]
-        found = samples_with_summary(mean, mean_tol, sd, sd_tol, CAR_PARTICIPANTS, CAR_TRIALS)
+        found = samples_with_summary(
+            PrintedSummary(mean, mean_tol, sd, sd_tol, CAR_PARTICIPANTS, CAR_TRIALS)
+        )
         if len(found) != 1:
             return pinned  # the means and SDs no longer pin one sample: nothing to search
         samples.append(found[0])

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.consistency import implied_correlation
-from analysis.granularity import check_mean_sd
+from analysis.granularity import PrintedSummary, check_mean_sd
 from pipeline.reproduction import bayes_conventions, external
 from pipeline.reproduction.derived import (
     DF_ERROR,
@@ -426,7 +426,7 @@ def granularity_diagnostics(ledger: pd.DataFrame) -> pd.DataFrame:
             "n": f"{n} x 1/{per_unit}" if per_unit > 1 else str(n),
         }
         for label, ddof in (("sample SD", 1), ("population SD", 0)):
-            found = check_mean_sd(mean[0], mean[1], sd[0], sd[1], n, per_unit, ddof)
+            found = check_mean_sd(PrintedSummary(mean[0], mean[1], sd[0], sd[1], n, per_unit, ddof))
             record[label] = (
                 "possible"
                 if found.possible

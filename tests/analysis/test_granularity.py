@@ -5,7 +5,7 @@ import statistics
 
 import pytest
 
-from analysis.granularity import attainable_sums, check_mean_sd
+from analysis.granularity import PrintedSummary, attainable_sums, check_mean_sd
 
 
 def test_attainable_sums_and_squares_are_those_of_every_multiset():
@@ -31,7 +31,7 @@ def test_a_summary_is_possible_exactly_when_some_data_round_to_it(granularity, d
         summaries.add((round(statistics.fmean(values), 2), round(sd, 2)))
     for mean in (0.4, 0.6, 1.2, 2.0, 3.07):
         for sd in (0.0, 0.49, 0.5, 0.55, 1.1, 1.87):
-            got = check_mean_sd(mean, tol, sd, tol, n, granularity, ddof).possible
+            got = check_mean_sd(PrintedSummary(mean, tol, sd, tol, n, granularity, ddof)).possible
             # brute force rounds half-even on binary floats; skip the knife-edge cases
             edge = any(
                 abs(abs(v - mean) - tol) < 1e-9 or abs(abs(s - sd) - tol) < 1e-9
@@ -43,13 +43,13 @@ def test_a_summary_is_possible_exactly_when_some_data_round_to_it(granularity, d
 
 def test_the_grim_papers_example_is_impossible_with_its_nearest_means():
     # Brown & Heathers (2017): a mean of 5.19 from 28 integers cannot exist
-    result = check_mean_sd(5.19, 0.005, 1.0, 0.005, 28)
+    result = check_mean_sd(PrintedSummary(5.19, 0.005, 1.0, 0.005, 28))
     assert not result.possible_mean and not result.possible
     assert result.nearest_mean == pytest.approx(145 / 28)
 
 
 def test_forty_counts_of_0_1_2_give_both_sd_conventions():
     # 25 zeros, 12 ones, 3 twos: mean 0.45, sample SD 0.6385, population SD 0.6305
-    assert check_mean_sd(0.45, 0.005, 0.64, 0.005, 40, ddof=1).possible
-    assert not check_mean_sd(0.45, 0.005, 0.63, 0.005, 40, ddof=1).possible
-    assert check_mean_sd(0.45, 0.005, 0.63, 0.005, 40, ddof=0).possible
+    assert check_mean_sd(PrintedSummary(0.45, 0.005, 0.64, 0.005, 40, ddof=1)).possible
+    assert not check_mean_sd(PrintedSummary(0.45, 0.005, 0.63, 0.005, 40, ddof=1)).possible
+    assert check_mean_sd(PrintedSummary(0.45, 0.005, 0.63, 0.005, 40, ddof=0)).possible

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from analysis.bayesian import correlated_ttest, normalise
-from analysis.granularity import check_mean_sd, pairings, samples_with_summary
+from analysis.granularity import PrintedSummary, check_mean_sd, pairings, samples_with_summary
 from pipeline.reproduction import bayes_conventions as bc
 from pipeline.reproduction.compare import read_reported
 from pipeline.reproduction.match import tolerance
@@ -17,8 +17,8 @@ from pipeline.reproduction.match import tolerance
 )
 def test_listed_samples_exist_exactly_when_granularity_says_they_do(mean, sd):
     mean_tol, sd_tol = 0.5 * 10 ** -len(str(mean).split(".")[1]), 0.0005
-    listed = samples_with_summary(mean, mean_tol, sd, sd_tol, 16, granularity=3)
-    exact = check_mean_sd(mean, mean_tol, sd, sd_tol, 16, granularity=3)
+    printed = PrintedSummary(mean, mean_tol, sd, sd_tol, 16, granularity=3)
+    listed, exact = samples_with_summary(printed), check_mean_sd(printed)
     assert bool(listed) == exact.possible
     for counts in listed:
         values = np.repeat(np.arange(len(counts)) / 3, counts)
