@@ -30,6 +30,11 @@ class RopeComparison:
     p_rope: float
     p_above: float  # P(y - x > +rope)
 
+    def higher_lower(self, of_y: bool) -> tuple[float, float]:
+        """(P(higher than the other by more than the ROPE), P(lower by more)) of y's side
+        (of_y) or of x's: the posterior is of y - x, so x's are y's the other way round."""
+        return (self.p_above, self.p_below) if of_y else (self.p_below, self.p_above)
+
 
 def normalise(x: np.ndarray, y: np.ndarray, how: Normalisation, divisor: float | None = None):
     """Both samples divided by the maximum over both ('max', as the thesis's text says), by

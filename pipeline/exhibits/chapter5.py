@@ -461,11 +461,8 @@ def bayes_rope(
             (divisor or {}).get(measure),
         )
         result = correlated_ttest(nx, ny, rope=rope[measure], runs=runs)
-        # P(y - x < -rope) is "y is lower"; which tail means "the model is better" depends on
-        # the measure's direction and on which condition is y
-        y_lower, y_higher = result.p_below, result.p_above
-        model_lower = y_lower if y == model else y_higher
-        model_higher = y_higher if y == model else y_lower
+        # which tail means "the model is better" depends on the measure's direction
+        model_higher, model_lower = result.higher_lower(of_y=y == model)
         if measure in lower_is_better:
             model_better, other_better = model_lower, model_higher
         else:

@@ -91,8 +91,8 @@ def pinned_samples(known: Known) -> dict[tuple[str, str], PinnedPairs]:
 
 def _labelled(model: np.ndarray, other: np.ndarray, how: str, runs: int, rope: float, label: str):
     x, y = normalise(model, other, how)
-    result = correlated_ttest(x, y, rope=rope, runs=runs)  # posterior of other - model
-    higher, lower = result.p_below, result.p_above  # model - other > rope, < -rope
+    result = correlated_ttest(x, y, rope=rope, runs=runs)  # x is the model
+    higher, lower = result.higher_lower(of_y=False)
     first, last = (higher, lower) if label == "model higher" else (lower, higher)
     return dict(zip(CELLS, (first, result.p_rope, last), strict=True))
 

@@ -47,3 +47,16 @@ def test_a_rope_of_zero_leaves_the_two_tails_of_the_student_t_posterior():
     assert result.p_rope == 0.0
     assert result.p_below == pytest.approx(posterior.cdf(0.0), rel=1e-9)
     assert result.p_below + result.p_above == pytest.approx(1.0)
+
+
+def test_either_side_reads_its_own_tails(pair):
+    """y clearly above x: y's "higher" tail is the large one; x's is the small one, and the
+    two sides are the same test swapped (the posterior of x - y mirrors that of y - x)."""
+    x, y = pair
+    y = y + 0.05
+    result = correlated_ttest(x, y, rope=0.01)
+    swapped = correlated_ttest(y, x, rope=0.01)
+    y_higher, y_lower = result.higher_lower(of_y=True)
+    assert y_higher > 0.99 > 0.01 > y_lower
+    assert result.higher_lower(of_y=False) == pytest.approx((y_lower, y_higher))
+    assert swapped.higher_lower(of_y=False) == pytest.approx((y_higher, y_lower))
