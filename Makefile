@@ -66,8 +66,8 @@ check-slurm: $(STAMP)  ## the test config locally and on a one-node Slurm: manif
 	@echo "the test config locally and through Slurm: identical manifests ($$(wc -l < reports/manifest.sha256) files)"
 	rm -f .manifest.local
 
-jb-table: $(STAMP)  ## regenerate the Jarque-Bera critical values and their errors (about 14 minutes, one core)
-	$(BIN)/python scripts/make_jb_table.py
+jb-table: $(STAMP)  ## regenerate the Jarque-Bera critical values and their errors (about 50 minutes on two cores)
+	OMP_NUM_THREADS=1 $(BIN)/python scripts/make_jb_table.py --jobs $(CORES)
 
 bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA port (about 1 minute)
 	$(BIN)/python -m benchmarks.bench_field_steps

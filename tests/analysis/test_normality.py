@@ -84,7 +84,7 @@ def test_shipped_table_agrees_with_a_fresh_monte_carlo():
     table = shipped_table()
     rng = np.random.default_rng(987654)
     m = 20_000
-    for n in (10, 40):
+    for n in (10, 40, 500):
         i = list(table.sizes).index(n)
         fresh = jb_statistic(rng.standard_normal((m, n)))
         for j, alpha in enumerate(table.alphas):
@@ -103,9 +103,9 @@ def test_shipped_table_is_on_matlabs_grid_with_its_errors_stated():
     # quantiles of one sample fall as alpha rises; every cell has a positive error estimate
     assert np.all(np.diff(table.values, axis=1) <= 0)
     assert table.se.shape == table.values.shape and np.all(table.se[3:] > 0)
-    # the rows that hold the thesis's sample sizes: a tail probability's error <= 1e-4
-    small = table.sizes <= 100
-    assert np.all(np.sqrt(0.25 / table.replicates[small]) <= 1e-4)
+    # every row: a tail probability's Monte-Carlo error sqrt(alpha (1 - alpha) / N) <= 1e-4,
+    # one unit of the four decimals the thesis prints
+    assert np.all(np.sqrt(0.25 / table.replicates) <= 1e-4)
 
 
 def test_p_is_where_the_alpha_spline_meets_the_statistic():
