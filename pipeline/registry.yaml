@@ -184,6 +184,8 @@ tables:
     measures: [robot_task_share, completion_time, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "none"
     caption: "PyMC estimate of the model-minus-human difference per measure with its 95% HDI and the posterior shares below, inside and above the ROPE (beside Tables 5.10-5.11)."
+    # this project's table: no thesis precision to follow
+    options: {precision: {mean: .4f, hdi_low: .4f, hdi_high: .4f, model_better: .3g, negligible: .4g, other_better: .3g, rope: g, r_hat: .3f, ess_bulk: .0f}}
   - id: table_closed_loop_effects
     chapter: "5"
     rule: closed_loop_exhibits
@@ -260,6 +262,8 @@ tables:
       # smallest differences of interest, raw units (this project's choice): 30 s of
       # completion time, 2 points of robot share, half a conflict, half a Godspeed point
       equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
+      # this project's table: no thesis precision to follow
+      precision: &within_precision {mean_difference: .4g, anova_f: .3f, anova_p: .4g, t: .3f, t_p: .4g, t_p_holm: .4g, wilcoxon_w: g, wilcoxon_p: .4g, rm_f: .3f, rm_p: .4g, tost_bound: g, tost_p: .4g}
   - id: table_within_exp2
     chapter: "5"
     label: "Within-subject re-analysis, Experiment 2"
@@ -272,6 +276,7 @@ tables:
       # smallest differences of interest, raw units (this project's choice): 30 s of
       # completion time, 2 points of robot share, half a conflict, half a Godspeed point
       equivalence_bounds: {completion_time: 30, robot_task_share: 0.02, conflicts: 0.5, anthropomorphism: 0.5, animacy: 0.5, likeability: 0.5, perceived_intelligence: 0.5, perceived_safety: 0.5}
+      precision: *within_precision
   - id: table_6_1
     chapter: "6"
     builder: car_orders
@@ -373,6 +378,7 @@ tables:
       # smallest differences of interest, raw units (this project's choice): 5 s, 1 part
       # in 7 (0.14 of the share), half a conflict a trial, 10% of each PeRDITA maximum
       equivalence_bounds: {completion_time: 5, robot_task_share: 0.14, conflicts: 0.5, collaboration: 50, interaction: 50, robot_perception: 80, acting: 30}
+      precision: *within_precision
   - id: table_mixed_car
     chapter: "6"
     label: "Mixed model with trial position, car assembly"
@@ -382,6 +388,8 @@ tables:
     measures: [completion_time, robot_task_share, conflicts, collaboration, interaction, robot_perception, acting]
     reported: "none"
     caption: "Each measure per trial: condition and trial position as fixed effects, a random intercept per participant (what the repeated, counterbalanced design calls for)."
+    # this project's table: no thesis precision to follow
+    options: {precision: {wizard_effect: .4g, p_condition: .3g, position_slope: .4g, p_position: .3g, participant_sd: .4g}}
   - id: table_A_1
     chapter: "A"
     builder: anova

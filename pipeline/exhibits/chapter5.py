@@ -324,6 +324,7 @@ def within_subject(
     items: list[str],
     alpha: float,
     equivalence_bounds: Mapping[str, float],
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """The thesis's test beside what the within-subject design calls for, per measure:
     paired t (Holm-corrected across the measures), Wilcoxon signed-rank, repeated-measures
@@ -335,24 +336,28 @@ def within_subject(
         results[measure] = paired_comparison(first, second, equivalence_bounds[measure])
     holm_p = dict(zip(results, holm([r.t_p for r in results.values()]), strict=True))
     rows, records = [], []
+
+    def printed(key: str, value: float) -> str:
+        return format_number(value, spec_for(precision, key))
+
     for measure, r in results.items():
         records += [(measure, k, getattr(r, k)) for k in ("anova_f", "anova_p", "t", "t_p", "rm_f")]
         records.append((measure, "t_p_holm", float(holm_p[measure])))
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Difference": f"{r.mean_difference:.4g}",
-                f"ANOVA F(1, {2 * r.n - 2})": f"{r.anova_f:.3f}",
-                "p (ANOVA)": f"{r.anova_p:.4g}",
-                f"paired t({r.n - 1})": f"{r.t:.3f}",
-                "p (paired t)": f"{r.t_p:.4g}",
-                "p (Holm)": f"{holm_p[measure]:.4g}",
-                "Wilcoxon W": f"{r.wilcoxon_w:g}",
-                "p (Wilcoxon)": f"{r.wilcoxon_p:.4g}",
-                f"RM-ANOVA F(1, {r.n - 1})": f"{r.rm_f:.3f}",
-                "p (RM-ANOVA)": f"{r.rm_p:.4g}",
-                "TOST bound": f"+-{r.tost_bound:g}",
-                "p (TOST)": f"{r.tost_p:.4g}",
+                "Difference": printed("mean_difference", r.mean_difference),
+                f"ANOVA F(1, {2 * r.n - 2})": printed("anova_f", r.anova_f),
+                "p (ANOVA)": printed("anova_p", r.anova_p),
+                f"paired t({r.n - 1})": printed("t", r.t),
+                "p (paired t)": printed("t_p", r.t_p),
+                "p (Holm)": printed("t_p_holm", holm_p[measure]),
+                "Wilcoxon W": printed("wilcoxon_w", r.wilcoxon_w),
+                "p (Wilcoxon)": printed("wilcoxon_p", r.wilcoxon_p),
+                f"RM-ANOVA F(1, {r.n - 1})": printed("rm_f", r.rm_f),
+                "p (RM-ANOVA)": printed("rm_p", r.rm_p),
+                "TOST bound": "+-" + printed("tost_bound", r.tost_bound),
+                "p (TOST)": printed("tost_p", r.tost_p),
             }
         )
     labels = list(CONDITION_LABELS[experiment].values())
@@ -511,6 +516,7 @@ def bayes_estimation(
     chains: int,
     target_accept: float,
     hdi_prob: float,
+    precision: Mapping[str, str],
     normal_likelihood: list[str] = (),
     runs: int = 1,
     divisor: Mapping[str, float] | None = None,
@@ -548,17 +554,31 @@ def bayes_estimation(
             (measure, "negligible", fit.p_rope),
             (measure, "other_better", worse),
         ]
+        printed = {
+            key: format_number(value, spec_for(precision, key))
+            for key, value in (
+                ("mean", fit.mean),
+                ("hdi_low", fit.hdi_low),
+                ("hdi_high", fit.hdi_high),
+                ("model_better", better),
+                ("negligible", fit.p_rope),
+                ("other_better", worse),
+                ("rope", rope[measure]),
+                ("r_hat", fit.r_hat),
+                ("ess_bulk", fit.ess_bulk),
+            )
+        }
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Model - other (posterior mean)": f"{fit.mean:.4f}",
-                f"{hdi_prob:.0%} HDI": f"[{fit.hdi_low:.4f}, {fit.hdi_high:.4f}]",
-                "Model is better": f"{better:.3g}",
-                "Inside ROPE": f"{fit.p_rope:.4g}",
-                f"{OTHER_LABEL[experiment]} is better": f"{worse:.3g}",
-                "ROPE": f"{rope[measure]:g}",
-                "R-hat": f"{fit.r_hat:.3f}",
-                "ESS": f"{fit.ess_bulk:.0f}",
+                "Model - other (posterior mean)": printed["mean"],
+                f"{hdi_prob:.0%} HDI": f"[{printed['hdi_low']}, {printed['hdi_high']}]",
+                "Model is better": printed["model_better"],
+                "Inside ROPE": printed["negligible"],
+                f"{OTHER_LABEL[experiment]} is better": printed["other_better"],
+                "ROPE": printed["rope"],
+                "R-hat": printed["r_hat"],
+                "ESS": printed["ess_bulk"],
             }
         )
     notes = (

@@ -22,8 +22,10 @@ from pipeline.exhibits.table import (
     BuiltTable,
     anova_display,
     anova_records,
+    format_number,
     long_values,
     mean_and_sd,
+    spec_for,
 )
 
 SHORT = {"model": "M", "wizard": "H"}  # Table 6.1's letters: H = Wizard of Oz, M = Model
@@ -107,7 +109,11 @@ def order_anova(
 
 
 def mixed_order(
-    trials: pd.DataFrame, experiment: str, items: list[str], alpha: float
+    trials: pd.DataFrame,
+    experiment: str,
+    items: list[str],
+    alpha: float,
+    precision: Mapping[str, str],
 ) -> BuiltTable:
     """Per measure: value ~ condition + trial position + (1 | participant), REML (statsmodels
     MixedLM): the condition effect adjusted for learning, and the learning slope."""
@@ -122,15 +128,23 @@ def mixed_order(
         effect, slope = fit.params["wizard"], fit.params["trial"]
         p_effect, p_slope = fit.pvalues["wizard"], fit.pvalues["trial"]
         low, high = fit.conf_int(alpha).loc["wizard"]
+
+        def printed(key: str, value: float) -> str:
+            return format_number(value, spec_for(precision, key))
+
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Wizard - Model": f"{effect:.4g}",
-                f"{100 * (1 - alpha):.0f}% CI": f"[{low:.4g}, {high:.4g}]",
-                "p (condition)": f"{p_effect:.3g}",
-                "Per trial position": f"{slope:.4g}",
-                "p (position)": f"{p_slope:.3g}",
-                "Participant SD": f"{np.sqrt(max(fit.cov_re.iloc[0, 0], 0.0)):.4g}",
+                "Wizard - Model": printed("wizard_effect", effect),
+                f"{100 * (1 - alpha):.0f}% CI": (
+                    f"[{printed('wizard_effect', low)}, {printed('wizard_effect', high)}]"
+                ),
+                "p (condition)": printed("p_condition", p_effect),
+                "Per trial position": printed("position_slope", slope),
+                "p (position)": printed("p_position", p_slope),
+                "Participant SD": printed(
+                    "participant_sd", np.sqrt(max(fit.cov_re.iloc[0, 0], 0.0))
+                ),
             }
         )
         records += [(measure, "wizard_effect", effect), (measure, "position_slope", slope)]

@@ -64,23 +64,29 @@ def _every_spec(precision, spec):
     return {k: _every_spec(v, spec) if isinstance(v, dict) else spec for k, v in precision.items()}
 
 
+COUNT_BUILDERS = {"attitudes", "conflict_counts", "interview_crosstab", "car_orders"}
 NUMBER = r"-?\d+(?:\.\d+)?(?:e[-+]\d+)?"
 
 
 def test_every_printed_number_follows_the_registry_precision(data, root):
     """No builder formats a number in code: with every spec of an entry's precision set to
-    nine decimals, every number its table prints has nine decimals (the MATLAB JB clamps,
-    printed as the thesis prints them, aside)."""
+    nine decimals, every number its table prints (alone, as "mean (STD=sd)", as an interval
+    "[low, high]" or as a bound "+-b") has nine decimals (the MATLAB JB clamps, printed as the
+    thesis prints them, aside)."""
     settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
     checked = 0
     for table_id, entry in registry.generic_tables().items():
         if "precision" not in entry.get("options", {}):
+            assert entry["builder"] in COUNT_BUILDERS, table_id  # counts print whole
             continue
         nine_decimals = _every_spec(entry["options"]["precision"], ".9f")
         nine = entry | {"options": entry["options"] | {"precision": nine_decimals}}
         built = build(nine, data, 0.05, registry.run_options(entry, settings))
         for cell in built.display.astype(str).to_numpy().ravel():
-            parts = re.fullmatch(rf"({NUMBER})(?: \(STD=({NUMBER})\))?", cell)
+            parts = re.fullmatch(
+                rf"({NUMBER})(?: \(STD=({NUMBER})\))?|\[({NUMBER}), ({NUMBER})\]|\+-({NUMBER})",
+                cell,
+            )
             if parts is None or cell in ("0.5", "1.0000e-03"):
                 continue
             for number in filter(None, parts.groups()):
