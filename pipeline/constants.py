@@ -1,4 +1,8 @@
-"""Task and instrument constants of the thesis, in one place (Sections 4.2, 5.4, 5.6).
+"""Constants of the HRC experiments and their instruments (Chapters 5-6, Sections 5.4, 5.6).
+
+The 7-segment characters are in ``pipeline.characters`` and Chapter 4's study (its
+participants, models and layers) in ``pipeline.motion_study``: a rule's code fingerprint
+follows its imports, so the model fits do not rerun when a label of Chapters 5-6 changes.
 
 Kept in ``pipeline`` and handed to ``dnf_core``/``analysis`` as plain values, never
 hard-coded inside them (../DESIGN.md section 3).
@@ -6,23 +10,7 @@ hard-coded inside them (../DESIGN.md section 3).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from types import MappingProxyType
-
-# 7-segment display: a top, b top-right, c bottom-right, d bottom, e bottom-left,
-# f top-left, g middle. The thesis places its first block on segment d.
-SEGMENTS_OF_CHARACTER = MappingProxyType(
-    {
-        "H": "bcefg",
-        "2": "abdeg",
-        "5": "acdfg",
-        "3": "abcdg",
-        "E": "adefg",
-        "6": "acdefg",
-        "9": "abcdfg",
-        "8": "abcdefg",
-    }
-)
 
 # Section 5.4: the characters of the HRC experiments.
 HRC_CHARACTERS: tuple[str, ...] = ("H", "2", "5", "3", "E", "6", "9", "8")
@@ -82,60 +70,5 @@ MEASURE_LABELS = MappingProxyType(
         "interaction": "Interaction (/500)",
         "robot_perception": "Robot perception (/800)",
         "acting": "Acting (/300)",
-    }
-)
-
-
-def blocks_of(character: str) -> int:
-    """Blocks needed to form a character: one per lit segment."""
-    return len(SEGMENTS_OF_CHARACTER[character])
-
-
-@dataclass(frozen=True)
-class Demographics:
-    """Section 4.4's summary of one experiment's participants."""
-
-    n: int
-    male: int
-    left_handed: int
-    dual_handed: int
-    age: tuple[float, float, float, float]  # mean, SD, min, max (years)
-    height: tuple[float, float, float, float]  # mean, SD, min, max (cm)
-
-
-# Section 4.4. The dyadic text lists 85 right-, 11 left- and 2 dual-handed among 96 people
-# (98); we read the 85 as including the two dual-handed, who used their right hand.
-DEMOGRAPHICS = MappingProxyType(
-    {
-        "individual": Demographics(60, 44, 11, 0, (28.78, 5.7, 20, 48), (175.4, 8.63, 157, 191)),
-        "dyadic": Demographics(96, 48, 11, 2, (30.92, 10.87, 18, 67), (171.27, 10.26, 148, 193)),
-    }
-)
-DYAD_GENDER_MIX = MappingProxyType({"MM": 16, "FF": 16, "MF": 16})  # Section 4.4, 48 dyads
-
-
-# Chapter 4's models: each individual policy model and the condition it is fitted to
-# (Table 4.1, Table 4.2 rows 1-2).
-INDIVIDUAL_MODELS = MappingProxyType({"distance": "distance", "colour_distance": "colour_distance"})
-
-
-@dataclass(frozen=True)
-class NegotiationLayer:
-    """One fitted negotiation layer (Table 4.2 rows 3-6): the dyadic condition it is fitted
-    to, the individual model it rides on (the colour conditions use the integrator: the
-    colour shortlist, distance among it), and the styles of its training dyads ("mixed":
-    Section 4.6's serial and parallel trials; "serial": turn-taking only, Table 4.2's row 6)."""
-
-    condition: str
-    model: str
-    styles: str = "mixed"
-
-
-NEGOTIATION_LAYERS = MappingProxyType(
-    {
-        "distance": NegotiationLayer("distance", "distance"),
-        "colour": NegotiationLayer("colour", "colour_distance"),
-        "colour_distance": NegotiationLayer("colour_distance", "colour_distance"),
-        "colour_distance_serial": NegotiationLayer("colour_distance", "colour_distance", "serial"),
     }
 )

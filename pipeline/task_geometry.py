@@ -17,7 +17,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from pipeline.constants import SEGMENTS_OF_CHARACTER
+from pipeline.characters import SEGMENTS_OF_CHARACTER
 
 TABLE_SIZE_M = (1.20, 0.80)  # assumption: length (x) and width (y)
 SEGMENT_LENGTH_M = 0.10  # assumption: one template segment

@@ -10,9 +10,9 @@ import pytest
 import yaml
 
 from pipeline import registry
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import write_parquet
 from pipeline.io import sha256
+from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from tests.conftest import ROOT
 
@@ -280,6 +280,21 @@ def test_an_analysis_edit_reruns_the_tables_not_the_fits(built_checkout):
     planned = _planned(built_checkout)
     assert "table" in planned and "ledger" in planned
     assert not planned & {"fit_policy", "fit_negotiation", "synthetic_motion", "synthetic_hrc"}
+
+
+def test_a_label_edit_of_chapters_5_6_reruns_their_tables_not_the_motion_logs_or_fits(
+    built_checkout,
+):
+    """pipeline/constants.py holds the HRC experiments' constants only; the motion logs and the
+    fits import Chapter 4's from pipeline.motion_study and the characters' from
+    pipeline.characters, so their fingerprints do not see this edit."""
+    module = built_checkout / "pipeline" / "constants.py"
+    text = module.read_text()
+    module.write_text(text.replace('"Task Completion Time"', '"Task completion time"', 1))
+    planned = _planned(built_checkout)
+    assert {"synthetic_hrc", "table", "ledger"} <= planned
+    motion_chain = {"synthetic_motion", "validate_motion", "motion_fit_input"}
+    assert not planned & (motion_chain | {"fit_policy", "fit_negotiation", "fit_ann", "recover"})
 
 
 def test_a_comparison_edit_rerenders_the_network_tables_without_retraining(built_checkout):

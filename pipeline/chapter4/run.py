@@ -41,7 +41,7 @@ from pipeline.chapter4.fit import (
 from pipeline.chapter4.optimise import Optimum, fit_seed, minimise
 from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.scenes import TrialIndex, load_scenes
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
+from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.task_geometry import Grid
 
 BUCKETS = 4  # trials replayed in groups of similar length

@@ -12,9 +12,9 @@ from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.run import Chapter4Settings, fit_individual, fit_negotiation_layer
 from pipeline.chapter4.start import pinned
 from pipeline.cli.arguments import json_value
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import write_parquet
 from pipeline.io import write_text
+from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 
 
 def _settings(args: argparse.Namespace, fit_id: str) -> Chapter4Settings:

@@ -1,4 +1,5 @@
-"""Steps that derive, from the validated inputs, the measures everything downstream reads."""
+"""The step that derives, from the validated HRC inputs, the measures everything downstream
+reads (the motion logs' fit input is in ``pipeline.cli.motion_inputs``)."""
 
 from __future__ import annotations
 
@@ -6,10 +7,8 @@ import argparse
 
 import pandas as pd
 
-from pipeline.ingest.motion import read_validated_logs, write_parquet
 from pipeline.io import write_csv
 from pipeline.measures.hrc import car_trials, participant_measures
-from pipeline.measures.motion import fit_input
 
 
 def _hrc(args: argparse.Namespace) -> None:
@@ -19,11 +18,6 @@ def _hrc(args: argparse.Namespace) -> None:
     write_csv(args.car_out, car_trials(characters, questionnaire))
 
 
-def _motion(args: argparse.Namespace) -> None:
-    logs = read_validated_logs(args.logs)
-    write_parquet(args.out, fit_input(logs["samples"], logs["picks"], args.factor))
-
-
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("measures", help="per-participant measures of the validated HRC tables")
     p.add_argument("--characters", required=True, help="validated characters (Parquet)")
@@ -31,11 +25,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, help="output participant_measures.csv")
     p.add_argument("--car-out", required=True, help="output car_trials.csv (Chapter 6 trials)")
     p.set_defaults(func=_hrc)
-
-    p = sub.add_parser(
-        "motion-fit-input", help="downsample the validated logs; label each sample's next block"
-    )
-    p.add_argument("--logs", required=True, help="directory of the four validated tables")
-    p.add_argument("--factor", type=int, required=True, help="keep every n-th sample")
-    p.add_argument("--out", required=True, help="output Parquet (samples + next_block)")
-    p.set_defaults(func=_motion)

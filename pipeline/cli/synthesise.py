@@ -1,4 +1,5 @@
-"""Steps that write the seeded synthetic cohorts (the embedded default input)."""
+"""Steps that write the seeded synthetic HRC cohort and interviews (the embedded default
+input of Chapters 5-6; the motion logs' step is in ``pipeline.cli.motion_inputs``)."""
 
 from __future__ import annotations
 
@@ -8,13 +9,9 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from pipeline.cli.arguments import json_value
-from pipeline.ingest.motion import TABLES, write_parquet
 from pipeline.io import write_csv
 from pipeline.synthetic.cohort import simulate_cohort
 from pipeline.synthetic.interviews import simulate_interviews
-from pipeline.synthetic.motion import motion_settings, simulate_motion
-from pipeline.task_geometry import EXPERIMENTS
 
 
 def _hrc(args: argparse.Namespace) -> None:
@@ -32,12 +29,6 @@ def _interviews(args: argparse.Namespace) -> None:
     write_csv(
         args.out, simulate_interviews(targets, args.n_participants, args.agreement, args.seed)
     )
-
-
-def _motion(args: argparse.Namespace) -> None:
-    tables = simulate_motion(args.experiment, args.seed, motion_settings(args.settings))
-    for name in TABLES:
-        write_parquet(Path(args.out_dir) / f"{name}.parquet", tables[name])
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -68,15 +59,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--out", required=True, help="output interviews.csv")
     p.set_defaults(func=_interviews)
-
-    p = sub.add_parser("synthesise-motion", help="write the seeded synthetic motion logs (Ch. 4)")
-    p.add_argument("--experiment", required=True, choices=EXPERIMENTS)
-    p.add_argument(
-        "--settings",
-        type=json_value,
-        required=True,
-        help="the config's synthetic.motion section as JSON (keys of MotionSettings)",
-    )
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--out-dir", required=True, help="directory for the four Parquet tables")
-    p.set_defaults(func=_motion)

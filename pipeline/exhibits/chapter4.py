@@ -19,8 +19,8 @@ from scipy import stats
 from dnf_core.negotiation import NEGOTIATION_PARAMETERS
 from dnf_core.policies import PARAMETERS
 from pipeline.chapter4.result import FitResult
-from pipeline.constants import NEGOTIATION_LAYERS
 from pipeline.exhibits.table import BuiltTable, format_number, long_values, spec_for
+from pipeline.motion_study import NEGOTIATION_LAYERS
 
 Fits = Mapping[str, Sequence[FitResult]]
 MODEL_LABELS = {"distance": "Distance", "colour_distance": "Colour and Distance"}

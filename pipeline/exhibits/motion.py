@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import pandas as pd
 
-from pipeline.constants import DEMOGRAPHICS
 from pipeline.exhibits.table import BuiltTable, long_values
 from pipeline.measures.dyads import (
     CONFLICT_MIN_S,
@@ -21,6 +20,7 @@ from pipeline.measures.dyads import (
     dyad_trial_interaction,
 )
 from pipeline.measures.motion import pick_decisions
+from pipeline.motion_study import DEMOGRAPHICS
 
 
 def _mean_sd(values: pd.Series, decimals: int) -> str:

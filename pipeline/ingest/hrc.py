@@ -12,6 +12,7 @@ from pathlib import Path
 import pandas as pd
 import pandera.pandas as pa
 
+from pipeline.characters import blocks_of
 from pipeline.constants import (
     CAR_PARTS,
     GODSPEED_ITEMS,
@@ -19,7 +20,6 @@ from pipeline.constants import (
     HRC_CHARACTERS,
     PERDITA_ITEM_MAX,
     PERDITA_ITEMS,
-    blocks_of,
 )
 from pipeline.errors import InputError
 from pipeline.ingest.validation import validate

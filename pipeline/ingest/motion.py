@@ -17,7 +17,7 @@ import pandera.pandas as pa
 import pyarrow as pa_arrow
 import pyarrow.parquet as pq
 
-from pipeline.constants import SEGMENTS_OF_CHARACTER
+from pipeline.characters import SEGMENTS_OF_CHARACTER
 from pipeline.errors import InputError
 from pipeline.ingest.validation import rows_text, validate
 from pipeline.io import atomic_path

@@ -11,6 +11,7 @@ import json
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
+from pipeline.ingest.motion import write_parquet
 from pipeline.io import sha256, write_text
 
 # Data are real or simulated (the calibrated cohort, or closed-loop sessions); reference
@@ -31,6 +32,14 @@ def source_record(role: str, path: Path | str, kind: str, rows: int | None) -> d
 def write_sources(path: Path | str, records: Iterable[Mapping]) -> None:
     """The records as JSON (sorted keys: same inputs, same bytes)."""
     write_text(path, json.dumps(list(records), indent=1, sort_keys=True) + "\n")
+
+
+def write_typed_copies(out: Path, tables: Mapping, records: Iterable[Mapping]) -> None:
+    """The validated tables as typed copies (Parquet) and, last, the record of the inputs they
+    copy: a run whose record exists has all of its copies."""
+    for name, frame in tables.items():
+        write_parquet(out / f"{name}.parquet", frame)
+    write_sources(out / "sources.json", records)
 
 
 def read_sources(paths: Iterable[Path | str]) -> list[dict]:

@@ -11,7 +11,7 @@ import yaml
 
 from pipeline import registry
 from pipeline import workflow as helpers
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
+from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.errors import InputError
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
 from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS

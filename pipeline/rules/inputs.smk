@@ -40,7 +40,7 @@ rule validate_motion:
         rate=config["motion"]["rate_hz"],
         kind=MOTION_KIND,
         inputs=MOTION_DIGEST,
-        code=code("validate"),
+        code=code("motion_inputs"),
     conda:
         ENV
     log:

@@ -19,13 +19,13 @@ from math import lcm
 import numpy as np
 import pandas as pd
 
+from pipeline.characters import blocks_of
 from pipeline.constants import (
     CHARACTER_EXPERIMENTS,
     GODSPEED_ITEMS,
     GODSPEED_SCALE,
     HRC_CHARACTERS,
     HRC_CONDITIONS,
-    blocks_of,
 )
 from pipeline.precision import half_unit
 from pipeline.synthetic.calibrate import Target, calibrate, standardise

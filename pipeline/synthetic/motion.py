@@ -29,7 +29,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
-from pipeline.constants import DEMOGRAPHICS, DYAD_GENDER_MIX
+from pipeline.motion_study import DEMOGRAPHICS, DYAD_GENDER_MIX
 from pipeline.synthetic.field_decider import FieldDecider, FieldDeciderSettings
 from pipeline.task_geometry import (
     AGENTS,

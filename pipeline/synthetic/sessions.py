@@ -38,7 +38,8 @@ import pandas as pd
 from dnf_core.colour_policy import demonstrate
 from dnf_core.online import OnlineArchitecture
 from dnf_core.policies import NO_BLOCK
-from pipeline.constants import HRC_CHARACTERS, HRC_CONDITIONS, blocks_of
+from pipeline.characters import blocks_of
+from pipeline.constants import HRC_CHARACTERS, HRC_CONDITIONS
 from pipeline.synthetic.motion import Hand, MotionSettings, Scene, choose_block
 from pipeline.synthetic.robot import Arm, RobotSettings
 from pipeline.synthetic.wizard import WizardSettings, wizard_decision

@@ -12,9 +12,9 @@ from dnf_core.policies import PARAMETERS, replay_error
 from pipeline import config as pipeline_config
 from pipeline.chapter4.fit import as_params
 from pipeline.chapter4.run import Chapter4Settings, _training_rows, prepare
-from pipeline.constants import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.ingest.motion import TABLES, write_parquet
 from pipeline.measures.motion import fit_input
+from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.synthetic.motion import motion_settings, simulate_motion
 from tests.conftest import ROOT
 

@@ -4,7 +4,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from pipeline.constants import GODSPEED_ITEMS, HRC_CHARACTERS, blocks_of
+from pipeline.characters import blocks_of
+from pipeline.constants import GODSPEED_ITEMS, HRC_CHARACTERS
 from pipeline.measures.hrc import paired_values, participant_measures
 from pipeline.precision import half_unit
 from pipeline.synthetic.hrc import balanced_shares, robot_blocks_for_share, simulate_hrc

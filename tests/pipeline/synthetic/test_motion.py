@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from pipeline.constants import SEGMENTS_OF_CHARACTER
+from pipeline.characters import SEGMENTS_OF_CHARACTER
 from pipeline.ingest.motion import TABLES, read_motion_logs, write_parquet
 from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
 from pipeline.measures.motion import downsample, pick_decisions
