@@ -48,7 +48,7 @@ def format_number(value: float, spec: str) -> str:
     half up as the thesis prints (``format_fixed``; "+.Nf" signs it), "d" is a whole number,
     and any other spec is Python's format mini-language (".6g", ".3g")."""
     fixed = re.fullmatch(r"(\+?)\.(\d+)f", spec)
-    if fixed:
+    if fixed and np.isfinite(value):  # Decimal cannot round an infinity: "inf" as Python prints
         text = format_fixed(value, int(fixed.group(2)))
         return "+" + text if fixed.group(1) and not text.startswith("-") else text
     return format(int(value) if spec == "d" else float(value), spec)

@@ -58,6 +58,8 @@ def test_format_number_reads_registry_specs():
     assert format_number(30.0, "d") == "30"
     assert format_number(1.680241e-05, ".7g") == "1.680241e-05"
     assert format_number(0.1, "g") == "0.1"
+    assert format_number(-0.5, "+.1f") == "-0.5" and format_number(0.5, "+.1f") == "+0.5"
+    assert format_number(float("inf"), ".2f") == "inf"  # an F with no error variance
 
 
 def _every_spec(precision, spec):
