@@ -19,7 +19,7 @@ from scipy import stats
 from dnf_core.negotiation import NEGOTIATION_PARAMETERS
 from dnf_core.policies import PARAMETERS
 from pipeline.chapter4.result import FitResult
-from pipeline.exhibits.table import BuiltTable, format_number, long_values, spec_for
+from pipeline.exhibits.table import BuiltTable, format_number, formatted, long_values, spec_for
 from pipeline.motion_study import NEGOTIATION_LAYERS
 
 Fits = Mapping[str, Sequence[FitResult]]
@@ -306,8 +306,8 @@ def demographics_correlations(
             {
                 "Difference": measure,
                 "Dyads with it": f"{int(flags.sum())}/{len(flags)}",
-                "r": format_number(r, spec_for(precision, "r")),
-                "p": format_number(p, spec_for(precision, "p")),
+                "r": formatted(r, precision, "r"),
+                "p": formatted(p, precision, "p"),
                 "Thesis r": printed_cell(reported, "4.9", measure, "r"),
             }
         )

@@ -28,13 +28,27 @@ from pipeline.exhibits.table import (
     BuiltTable,
     anova_display,
     anova_records,
-    format_number,
     format_p,
+    formatted,
     long_values,
     mean_and_sd,
     spec_for,
 )
 from pipeline.measures.hrc import paired_values
+
+JB_COLUMNS = ("JB test H", "JB test p", "JB statistic", "p (chi-square)")
+# Tables 5.1-5.8's columns, then those the thesis does not print
+NORMALITY_COLUMNS = [
+    "Measure",
+    "Condition",
+    "JB test H",
+    "JB test p",
+    "Cohen d effect size",
+    "JB statistic",
+    "p (chi-square)",
+    "d (signed)",
+    "d_z (paired)",
+]
 
 
 def normality_effect(
@@ -46,48 +60,41 @@ def normality_effect(
 ) -> BuiltTable:
     """Tables 5.1, 5.3, 5.6, 5.8: JB H and p per condition, Cohen's d per measure."""
     labels = CONDITION_LABELS[experiment]
-
-    def printed(key: str, value: float) -> str:
-        return format_number(value, spec_for(precision, key))
-
     rows, records, undefined = [], [], []
     for measure in items:
         wide = paired_values(measures, experiment, measure)
         first, second = (wide[c].to_numpy() for c in wide.columns)
         d, dz = cohens_d(first, second), cohens_dz(first, second)
         records.append((measure, "cohen_d", abs(d.value)))
+        effect = {  # printed once per measure, on its first condition's row
+            "Cohen d effect size": formatted(abs(d.value), precision, "cohen_d"),
+            "d (signed)": formatted(d.value, precision, "d_signed"),
+            "d_z (paired)": formatted(dz.value, precision, "d_z"),
+        }
         for k, condition in enumerate(wide.columns):
-            row = {
-                "Measure": MEASURE_LABELS[measure] if k == 0 else "",
-                "Condition": labels[condition],
-            }
             try:
                 jb = jarque_bera(wide[condition].to_numpy(), alpha=alpha)
             except ValueError as err:  # a constant sample: n/a with the reason, not a crash
                 undefined.append(f"{MEASURE_LABELS[measure]}, {labels[condition]}: {err}")
-                cells = dict.fromkeys(
-                    ("JB test H", "JB test p", "JB statistic", "p (chi-square)"), "n/a"
-                )
+                cells = dict.fromkeys(JB_COLUMNS, "n/a")
             else:
                 records += [
                     (f"{measure}/{condition}", "jb_h", jb.h),
                     (f"{measure}/{condition}", "jb_p", jb.p_matlab),
                 ]
                 cells = {
-                    "JB test H": printed("jb_h", jb.h),
+                    "JB test H": formatted(jb.h, precision, "jb_h"),
                     "JB test p": format_p(jb.p_matlab, jb.p_bound, spec_for(precision, "jb_p")),
-                    "JB statistic": printed("jb_statistic", jb.statistic),
-                    "p (chi-square)": printed("jb_p_chi2", jb.p_chi2),
+                    "JB statistic": formatted(jb.statistic, precision, "jb_statistic"),
+                    "p (chi-square)": formatted(jb.p_chi2, precision, "jb_p_chi2"),
                 }
             rows.append(
-                row
-                | {"JB test H": cells["JB test H"], "JB test p": cells["JB test p"]}
-                | {"Cohen d effect size": printed("cohen_d", abs(d.value)) if k == 0 else ""}
-                | {"JB statistic": cells["JB statistic"], "p (chi-square)": cells["p (chi-square)"]}
-                | {
-                    "d (signed)": printed("d_signed", d.value) if k == 0 else "",
-                    "d_z (paired)": printed("d_z", dz.value) if k == 0 else "",
+                {
+                    "Measure": MEASURE_LABELS[measure] if k == 0 else "",
+                    "Condition": labels[condition],
                 }
+                | cells
+                | (effect if k == 0 else dict.fromkeys(effect, ""))
             )
     names = list(labels.values())
     notes = (
@@ -99,7 +106,7 @@ def normality_effect(
     )
     if undefined:
         notes += ("Not computable (n/a): " + "; ".join(undefined) + ".",)
-    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
+    return BuiltTable(pd.DataFrame(rows, columns=NORMALITY_COLUMNS), long_values(records), notes)
 
 
 def descriptives(
@@ -300,11 +307,9 @@ def conflict_proportions(
         rows.append(
             {
                 "Number of Conflicts": CONFLICT_LABELS.get(category, "more than two"),
-                "z": format_number(test.z, spec_for(precision, "z")),
-                "p": format_number(test.p_upper, spec_for(precision, "p")),
-                "p (two-sided)": format_number(
-                    test.p_two_sided, spec_for(precision, "p_two_sided")
-                ),
+                "z": formatted(test.z, precision, "z"),
+                "p": formatted(test.p_upper, precision, "p"),
+                "p (two-sided)": formatted(test.p_two_sided, precision, "p_two_sided"),
             }
         )
     labels = CONDITION_LABELS[experiment]
@@ -337,27 +342,24 @@ def within_subject(
     holm_p = dict(zip(results, holm([r.t_p for r in results.values()]), strict=True))
     rows, records = [], []
 
-    def printed(key: str, value: float) -> str:
-        return format_number(value, spec_for(precision, key))
-
     for measure, r in results.items():
         records += [(measure, k, getattr(r, k)) for k in ("anova_f", "anova_p", "t", "t_p", "rm_f")]
         records.append((measure, "t_p_holm", float(holm_p[measure])))
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Difference": printed("mean_difference", r.mean_difference),
-                f"ANOVA F(1, {2 * r.n - 2})": printed("anova_f", r.anova_f),
-                "p (ANOVA)": printed("anova_p", r.anova_p),
-                f"paired t({r.n - 1})": printed("t", r.t),
-                "p (paired t)": printed("t_p", r.t_p),
-                "p (Holm)": printed("t_p_holm", holm_p[measure]),
-                "Wilcoxon W": printed("wilcoxon_w", r.wilcoxon_w),
-                "p (Wilcoxon)": printed("wilcoxon_p", r.wilcoxon_p),
-                f"RM-ANOVA F(1, {r.n - 1})": printed("rm_f", r.rm_f),
-                "p (RM-ANOVA)": printed("rm_p", r.rm_p),
-                "TOST bound": "+-" + printed("tost_bound", r.tost_bound),
-                "p (TOST)": printed("tost_p", r.tost_p),
+                "Difference": formatted(r.mean_difference, precision, "mean_difference"),
+                f"ANOVA F(1, {2 * r.n - 2})": formatted(r.anova_f, precision, "anova_f"),
+                "p (ANOVA)": formatted(r.anova_p, precision, "anova_p"),
+                f"paired t({r.n - 1})": formatted(r.t, precision, "t"),
+                "p (paired t)": formatted(r.t_p, precision, "t_p"),
+                "p (Holm)": formatted(holm_p[measure], precision, "t_p_holm"),
+                "Wilcoxon W": formatted(r.wilcoxon_w, precision, "wilcoxon_w"),
+                "p (Wilcoxon)": formatted(r.wilcoxon_p, precision, "wilcoxon_p"),
+                f"RM-ANOVA F(1, {r.n - 1})": formatted(r.rm_f, precision, "rm_f"),
+                "p (RM-ANOVA)": formatted(r.rm_p, precision, "rm_p"),
+                "TOST bound": "+-" + formatted(r.tost_bound, precision, "tost_bound"),
+                "p (TOST)": formatted(r.tost_p, precision, "tost_p"),
             }
         )
     labels = list(CONDITION_LABELS[experiment].values())
@@ -409,8 +411,8 @@ def time_per_block(
                 "Last character (s/block)": mean_and_sd(
                     final.mean(), final.std(ddof=1), precision, "time_per_block"
                 ),
-                f"F(1, {table.df_error})": format_number(table.f, spec_for(precision, "F")),
-                "p": format_number(table.p, spec_for(precision, "p")),
+                f"F(1, {table.df_error})": formatted(table.f, precision, "F"),
+                "p": formatted(table.p, precision, "p"),
             }
         )
     notes = (
@@ -475,8 +477,7 @@ def bayes_rope(
         values = dict(zip(BAYES_COLUMNS, (model_better, result.p_rope, other_better), strict=True))
         records += [(measure, k, v) for k, v in values.items()] + [(measure, "rope", rope[measure])]
         printed = {
-            k: format_number(v, spec_for(precision, k))
-            for k, v in (values | {"rope": rope[measure]}).items()
+            k: formatted(v, precision, k) for k, v in (values | {"rope": rope[measure]}).items()
         }
         rows.append(
             {
@@ -555,7 +556,7 @@ def bayes_estimation(
             (measure, "other_better", worse),
         ]
         printed = {
-            key: format_number(value, spec_for(precision, key))
+            key: formatted(value, precision, key)
             for key, value in (
                 ("mean", fit.mean),
                 ("hdi_low", fit.hdi_low),

@@ -22,10 +22,9 @@ from pipeline.exhibits.table import (
     BuiltTable,
     anova_display,
     anova_records,
-    format_number,
+    formatted,
     long_values,
     mean_and_sd,
-    spec_for,
 )
 
 SHORT = {"model": "M", "wizard": "H"}  # Table 6.1's letters: H = Wizard of Oz, M = Model
@@ -128,23 +127,17 @@ def mixed_order(
         effect, slope = fit.params["wizard"], fit.params["trial"]
         p_effect, p_slope = fit.pvalues["wizard"], fit.pvalues["trial"]
         low, high = fit.conf_int(alpha).loc["wizard"]
-
-        def printed(key: str, value: float) -> str:
-            return format_number(value, spec_for(precision, key))
-
+        ci = (formatted(v, precision, "wizard_effect") for v in (low, high))
+        participant_sd = np.sqrt(max(fit.cov_re.iloc[0, 0], 0.0))
         rows.append(
             {
                 "Measure": MEASURE_LABELS[measure],
-                "Wizard - Model": printed("wizard_effect", effect),
-                f"{100 * (1 - alpha):.0f}% CI": (
-                    f"[{printed('wizard_effect', low)}, {printed('wizard_effect', high)}]"
-                ),
-                "p (condition)": printed("p_condition", p_effect),
-                "Per trial position": printed("position_slope", slope),
-                "p (position)": printed("p_position", p_slope),
-                "Participant SD": printed(
-                    "participant_sd", np.sqrt(max(fit.cov_re.iloc[0, 0], 0.0))
-                ),
+                "Wizard - Model": formatted(effect, precision, "wizard_effect"),
+                f"{100 * (1 - alpha):.0f}% CI": "[{}, {}]".format(*ci),
+                "p (condition)": formatted(p_effect, precision, "p_condition"),
+                "Per trial position": formatted(slope, precision, "position_slope"),
+                "p (position)": formatted(p_slope, precision, "p_position"),
+                "Participant SD": formatted(participant_sd, precision, "participant_sd"),
             }
         )
         records += [(measure, "wizard_effect", effect), (measure, "position_slope", slope)]

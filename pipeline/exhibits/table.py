@@ -69,6 +69,11 @@ def spec_for(precision: Mapping, *keys: str) -> str:
     return spec
 
 
+def formatted(value: float, precision: Mapping, *keys: str) -> str:
+    """One printed quantity at the spec the registry states for it (``spec_for``)."""
+    return format_number(value, spec_for(precision, *keys))
+
+
 def format_p(p: float, bound: str | None, spec: str) -> str:
     """MATLAB jbtest's p at `spec`, its clamps as the thesis prints them (0.5, 1.0000e-03)."""
     if bound == "upper":
@@ -82,8 +87,8 @@ def mean_and_sd(mean: float, sd: float, precision: Mapping, measure: str) -> str
     """A "mean (STD=sd)" cell, each number at the precision the registry states for the
     measure (the thesis prints each measure's mean and SD at their own precision)."""
     return (
-        f"{format_number(mean, spec_for(precision, measure, 'mean'))} "
-        f"(STD={format_number(sd, spec_for(precision, measure, 'sd'))})"
+        f"{formatted(mean, precision, measure, 'mean')} "
+        f"(STD={formatted(sd, precision, measure, 'sd')})"
     )
 
 
