@@ -59,8 +59,8 @@ def precision_by_id(rule: str) -> dict[str, dict]:
     """The printed precision (options.precision) of each table a named rule builds."""
     return {
         k: e.get("options", {}).get("precision", {})
-        for k, e in of_rule(rule).items()
-        if k in tables()
+        for k, e in tables().items()
+        if e.get("rule") == rule
     }
 
 

@@ -14,7 +14,7 @@ batch means (20 batches) and written beside the table. The normals come from SFC
 fastest bit generator: on our machine it draws normals three times as fast as PCG64, which is
 what makes 25 million replicates of the large sizes affordable.
 
-    python scripts/make_jb_table.py --jobs 2   # about 50 minutes on two cores
+    python scripts/make_jb_table.py --jobs 2   # about 55 minutes on two cores
 """
 
 from __future__ import annotations
@@ -44,16 +44,15 @@ def simulate(
     return out
 
 
-def row(n: int, seed: int) -> tuple[int, np.ndarray, np.ndarray]:
+def row(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Critical values at MATLAB_ALPHAS for size n and their batch-means standard errors."""
-    replicates = REPLICATES
     rng = np.random.Generator(np.random.SFC64(np.random.SeedSequence([seed, n])))
-    jb = simulate(n, replicates, rng)
+    jb = simulate(n, REPLICATES, rng)
     levels = 1 - np.asarray(MATLAB_ALPHAS)
     cv = np.quantile(jb, levels)
     batch_cv = np.quantile(jb.reshape(BATCHES, -1), levels, axis=1)
     se = batch_cv.std(axis=1, ddof=1) / np.sqrt(BATCHES)
-    return replicates, cv, se
+    return cv, se
 
 
 def write(path: Path, header: list[str], rows: list[str]) -> None:
@@ -80,11 +79,16 @@ def main() -> None:
     largest_first = sorted(MATLAB_SIZES, reverse=True)  # the costliest rows start first
     with ProcessPoolExecutor(args.jobs) as pool:
         results = pool.map(row, largest_first, [args.seed] * len(largest_first))
-        for n, (replicates, cv, se) in zip(largest_first, results, strict=True):
-            rows[n] = replicates, cv, se
-            print(f"n={n}: N={replicates} cv(0.05)={cv[MATLAB_ALPHAS.index(0.05)]:.4f}", flush=True)
-    values = [f"{n},{rows[n][0]}," + ",".join(f"{v:.6f}" for v in rows[n][1]) for n in MATLAB_SIZES]
-    errors = [f"{n},{rows[n][0]}," + ",".join(f"{v:.6f}" for v in rows[n][2]) for n in MATLAB_SIZES]
+        for n, (cv, se) in zip(largest_first, results, strict=True):
+            rows[n] = cv, se
+            print(f"n={n}: N={REPLICATES} cv(0.05)={cv[MATLAB_ALPHAS.index(0.05)]:.4f}", flush=True)
+
+    def lines(k: int) -> list[str]:
+        return [
+            f"{n},{REPLICATES}," + ",".join(f"{v:.6f}" for v in rows[n][k]) for n in MATLAB_SIZES
+        ]
+
+    values, errors = lines(0), lines(1)
     made = (
         f"# made by scripts/make_jb_table.py --seed {args.seed}; "
         "rows: sample size n; columns: alpha"
