@@ -65,6 +65,12 @@ def sd_cell(value: float | None, spec: str) -> str:
     return "-" if value is None else format_number(value, spec)
 
 
+def accuracy_specs(precision: Mapping[str, str]) -> tuple[str, str, str, str]:
+    """The specs of Tables 4.1 and 4.3's accuracy, its SDs over participants and seeds, and
+    the gain (the registry's ``accuracy_precision``)."""
+    return tuple(spec_for(precision, k) for k in ("accuracy", "sd", "seed_sd", "gain"))
+
+
 def percent(value: float, spec: str) -> str:
     """An accuracy as the thesis prints it, 89.52%."""
     return format_number(value, spec) + "%"
@@ -92,9 +98,7 @@ def _fitted_with(fits: Fits) -> str:
 def table_4_1(fits: Fits, reported: pd.DataFrame, precision: Mapping[str, str]) -> BuiltTable:
     """Rows: (scorer, set); per model: accuracy, SD over participants, SD over seeds, and
     the gain over the nearest-block baseline, each at the registry's precision."""
-    accuracy, sd, seed_sd, gain_spec = (
-        spec_for(precision, k) for k in ("accuracy", "sd", "seed_sd", "gain")
-    )
+    accuracy, sd, seed_sd, gain_spec = accuracy_specs(precision)
     rows, values = [], []
     models = [m for m in MODEL_LABELS if m in fits]
     for part, part_label in SETS.items():
@@ -215,9 +219,7 @@ def table_4_3(layers: Fits, reported: pd.DataFrame, precision: Mapping[str, str]
     """Rows: with the layer (train, test), without it (all dyads), the nearest-block
     baseline, and the partner field's prediction of the partner's next block with and
     without the layer; a column group per layer. The thesis's body is not in its text."""
-    accuracy, sd, seed_sd, gain_spec = (
-        spec_for(precision, k) for k in ("accuracy", "sd", "seed_sd", "gain")
-    )
+    accuracy, sd, seed_sd, gain_spec = accuracy_specs(precision)
     ids = [k for k in LAYER_LABELS if k in layers]
     layout = (
         ("With Negotiation Layer", "Training set", "with", "train"),
