@@ -21,7 +21,7 @@ import numpy as np
 from dnf_core.kernels import axis_operator, gauss_profile
 
 Param = float | np.ndarray
-CHUNK = 16  # parameter sets per kernel product (cache-sized operands)
+CHUNK = 4  # parameter sets per kernel product (cache-sized operands: measured in benchmarks/)
 Schedule = np.ndarray | Callable[[int], np.ndarray]
 
 
@@ -35,14 +35,53 @@ def per_set(value: Param, n_sets: int, dtype) -> np.ndarray:
     return arr
 
 
-def _sigmoid(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """1/(1+exp(-beta u)) computed as (1 + tanh(beta u / 2)) / 2 in place: the same
-    function (equal to rounding), in fewer passes over memory."""
+def field_array(batch: tuple[int, int], shape: tuple[int, ...], dtype) -> np.ndarray:
+    """An empty (P, T, *shape) array. A 2D field's rows lie outside its trials in memory
+    ((P, Y, T, X), seen through a transposed view), so that both passes of a separable
+    kernel are single matrix products over all trials (`MixtureKernel.apply`)."""
+    if len(shape) != 2:
+        return np.empty((*batch, *shape), dtype=dtype)
+    n_sets, n_trials = batch
+    return np.empty((n_sets, shape[0], n_trials, shape[1]), dtype=dtype).transpose(0, 2, 1, 3)
+
+
+def _rows_outside(a: np.ndarray) -> np.ndarray:
+    """The (P, Y, T, X) array behind a (P, T, Y, X) field array (a copy if it is not one)."""
+    return np.ascontiguousarray(a.transpose(0, 2, 1, 3))
+
+
+def _sigmoid_tanh(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """1/(1+exp(-beta u)) as (1 + tanh(beta u / 2)) / 2, in place."""
     np.multiply(u, half_beta, out=out)
     np.tanh(out, out=out)
     out *= 0.5
     out += 0.5
     return out
+
+
+def _sigmoid_exp(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """1/(1+exp(-beta u)), in place."""
+    np.multiply(u, -2 * half_beta, out=out)
+    np.exp(out, out=out)
+    out += 1
+    np.reciprocal(out, out=out)
+    return out
+
+
+def _fast_tanh() -> bool:
+    """Whether numpy's float tanh is vectorised on this CPU (AVX-512 builds: then the tanh form
+    is the faster one, 0.81 against 1.03 ns a value; on AVX2 numpy's tanh costs 4.6 ns and the
+    exp form wins, 1.2 ns: benchmarks/bench_field_steps.py measures both). Decided by the CPU,
+    not by a timing, so that a machine always runs the same arithmetic."""
+    try:
+        from numpy._core._multiarray_umath import __cpu_features__ as features
+    except ImportError:  # pragma: no cover - numpy < 2
+        from numpy.core._multiarray_umath import __cpu_features__ as features
+    return bool(features.get("AVX512_SKX"))
+
+
+# The two forms agree to float32 rounding (tests/dnf_core/test_behaviour.py).
+_sigmoid = _sigmoid_tanh if _fast_tanh() else _sigmoid_exp
 
 
 def _expand(values: np.ndarray, ndim: int) -> np.ndarray:
@@ -69,8 +108,10 @@ class NeuralField:
             _expand(per_set(v, n_sets, dtype), len(self.shape))
             for v in (self.tau, self.h, self.beta)
         )
-        u = np.broadcast_to(h, (n_sets, n_trials, *self.shape)).astype(dtype)
-        output = np.empty_like(u)
+        batch = (n_sets, n_trials)
+        u = field_array(batch, self.shape, dtype)
+        u[...] = h
+        output = field_array(batch, self.shape, dtype)
         _sigmoid(u, beta / 2, out=output)
         return {
             "activation": u,
@@ -79,7 +120,7 @@ class NeuralField:
             "_h": h,
             "_half_beta": beta / 2,
             "_rate": np.empty_like(tau),
-            "_buffer": np.empty_like(u),
+            "_buffer": field_array(batch, self.shape, dtype),
         }
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
@@ -114,22 +155,38 @@ class GaussStimulus:
     normalized: bool = False
 
     def init(self, n_sets: int, n_trials: int, dtype) -> dict[str, np.ndarray]:
-        return {"output": self._render(0, (n_sets, n_trials), dtype)}
+        batch = (n_sets, n_trials)
+        pos, sigma, amp = self._inputs(0, batch)
+        profiles = self._profiles(pos, sigma, dtype)
+        # Drawn only over the batch axes the inputs vary along (stimuli shared by every
+        # parameter set are drawn once) and broadcast as a read-only view of that drawing.
+        base = field_array(amp.shape[:2], self.shape, dtype)
+        self._draw(profiles, amp, base)
+        state = {
+            "output": np.broadcast_to(base, (*batch, *self.shape)),
+            "_base": base,
+            "_amplitude": amp.copy(),
+        }
+        if not callable(self.positions):
+            state["_profiles"] = profiles  # fixed bumps: drawn again only where amplitudes change
+        return state
 
     def _value(self, schedule: Schedule, time: int) -> np.ndarray:
         return np.asarray(schedule(time) if callable(schedule) else schedule, dtype=float)
 
-    def _render(self, time: int, batch: tuple[int, int], dtype) -> np.ndarray:
+    def _inputs(self, time: int, batch: tuple[int, int]):
+        """Positions (Pl, Tl, K, ndim), sigma and amplitudes (Pl, Tl, K) at a step, over the
+        batch axes they vary along (Pl is 1 or P, Tl 1 or T)."""
         pos = self._value(self.positions, time)
         ndim = len(self.shape)
         if pos.shape[-1] != ndim:
             raise ValueError(
                 f"{self.name}: positions end in {pos.shape[-1]} coordinates; field has {ndim}"
             )
+        if ndim not in (1, 2):
+            raise ValueError("stimuli of 1 or 2 dimensions are supported")
         amp = self._value(self.amplitude, time)
         sigma = np.asarray(self.sigma, dtype=float)
-        # Render only over the batch axes the inputs vary along (stimuli shared by every
-        # parameter set are drawn once), then broadcast the result as a read-only view.
         lead = np.broadcast_shapes(pos.shape[:-1], sigma.shape[:-1], amp.shape)
         lead = (1,) * (3 - len(lead)) + lead
         if lead[0] not in (1, batch[0]) or lead[1] not in (1, batch[1]):
@@ -137,8 +194,10 @@ class GaussStimulus:
                 f"{self.name}: inputs vary over batch axes {lead[:2]}; expected {batch} or 1"
             )
         pos = np.broadcast_to(pos, (*lead, ndim))
-        sigma = np.broadcast_to(sigma, pos.shape)
-        amp = np.broadcast_to(amp, lead)
+        return pos, np.broadcast_to(sigma, pos.shape), np.broadcast_to(amp, lead)
+
+    def _profiles(self, pos: np.ndarray, sigma: np.ndarray, dtype) -> list[np.ndarray]:
+        """Each bump's 1D Gaussian along each axis, (Pl, Tl, K, n)."""
         profiles = [
             gauss_profile(pos[..., a], sigma[..., a], n, circular=self.circular)
             for a, n in enumerate(self.shape)
@@ -148,25 +207,37 @@ class GaussStimulus:
                 p / np.where(p.sum(-1, keepdims=True) > 0, p.sum(-1, keepdims=True), 1)
                 for p in profiles
             ]
-        # The profiles are small; the field-sized product is formed in the state's dtype.
-        weighted = (profiles[0] * amp[..., None]).astype(dtype)
-        if ndim == 1:
-            out = weighted.sum(axis=-2)
-        elif ndim == 2 and weighted.shape[-2] == 1:
-            # one bump (a wrist): an outer product; einsum beats matmul's inner length 1
-            out = np.einsum(
-                "...y,...x->...yx", weighted[..., 0, :], profiles[1][..., 0, :].astype(dtype)
-            )
-        elif ndim == 2:
-            out = np.matmul(np.swapaxes(weighted, -1, -2), profiles[1].astype(dtype))
+        # the first axis is weighted by the amplitudes before it is cast to the state's dtype
+        return [profiles[0], *(p.astype(dtype) for p in profiles[1:])]
+
+    @staticmethod
+    def _draw(profiles: list[np.ndarray], amp: np.ndarray, out: np.ndarray) -> None:
+        """The sum of the bumps into out (Pl, Tl, *shape), in place."""
+        weighted = (profiles[0] * amp[..., None]).astype(out.dtype)
+        if len(profiles) == 1:
+            out[...] = weighted.sum(axis=-2)
+        elif weighted.shape[-2] == 1:  # one bump (a wrist): an outer product
+            np.multiply(weighted[..., 0, :, None], profiles[1][..., 0, None, :], out=out)
         else:
-            raise ValueError("stimuli of 1 or 2 dimensions are supported")
-        return np.broadcast_to(out.astype(dtype, copy=False), (*batch, *self.shape))
+            out[...] = np.matmul(np.swapaxes(weighted, -1, -2), profiles[1])
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:
-        if callable(self.positions) or callable(self.amplitude):
-            out = state["output"]
-            state["output"] = self._render(time, out.shape[:2], out.dtype)
+        if not (callable(self.positions) or callable(self.amplitude)):
+            return
+        base = state["_base"]
+        pos, sigma, amp = self._inputs(time, state["output"].shape[:2])
+        if amp.shape != state["_amplitude"].shape:
+            raise ValueError(f"{self.name}: the amplitudes changed their batch shape")
+        if callable(self.positions):
+            self._draw(self._profiles(pos, sigma, base.dtype), amp, base)
+        else:  # only the trials whose amplitudes changed (a block picked up) are drawn again
+            rows = np.flatnonzero((amp != state["_amplitude"]).any(axis=(0, 2)))
+            if rows.size:
+                profiles = [p[:, rows] for p in state["_profiles"]]
+                part = field_array((base.shape[0], rows.size), self.shape, base.dtype)
+                self._draw(profiles, amp[:, rows], part)
+                base[:, rows] = part
+        state["_amplitude"][...] = amp
 
 
 @dataclass(kw_only=True)
@@ -196,10 +267,9 @@ class MixtureKernel:
         c_e, s_e, c_i, s_i, c_gi = (
             per_set(v, n_sets, float) for v in (self.c_e, self.s_e, self.c_i, self.s_i, self.c_gi)
         )
-        state = {
-            "output": np.zeros((n_sets, n_trials, *self.shape), dtype=dtype),
-            "_c_gi": _expand(c_gi.astype(dtype), len(self.shape)),
-        }
+        output = field_array((n_sets, n_trials), self.shape, dtype)
+        output[...] = 0
+        state = {"output": output, "_c_gi": _expand(c_gi.astype(dtype), len(self.shape))}
         opts = dict(cutoff=self.cutoff, circular=self.circular, normalized=self.normalized)
         if len(self.shape) == 1:
             (n,) = self.shape
@@ -210,43 +280,55 @@ class MixtureKernel:
             state["_matrix_t"] = np.swapaxes(combined, -1, -2).astype(dtype)  # (P, n, n)
         elif len(self.shape) == 2:
             ny, nx = self.shape
-            # x pass for both Gaussians in one product: f @ [c_e Mx_e^T, -c_i Mx_i^T]
-            mx = np.concatenate(
+            # x pass, one product per Gaussian: f @ c_e Mx_e^T and f @ -c_i Mx_i^T
+            state["_mx"] = np.stack(
                 [
                     c_e[:, None, None] * np.swapaxes(axis_operator(s_e, nx, **opts), -1, -2),
                     -c_i[:, None, None] * np.swapaxes(axis_operator(s_i, nx, **opts), -1, -2),
                 ],
-                axis=-1,
-            )
-            # y pass: [My_e, My_i] @ [x-pass_e ; x-pass_i]
-            my = np.concatenate(
+                axis=1,
+            ).astype(dtype)  # (P, 2, nx, nx)
+            # y pass for both at once: [My_e, My_i] @ [x-pass_e ; x-pass_i]
+            state["_my"] = np.concatenate(
                 [axis_operator(s_e, ny, **opts), axis_operator(s_i, ny, **opts)], axis=-1
-            )
-            state["_mx"], state["_my"] = mx.astype(dtype), my.astype(dtype)
+            ).astype(dtype)  # (P, ny, 2 ny)
+            state["_passes"] = np.empty((min(CHUNK, n_sets), 2, ny * n_trials, nx), dtype=dtype)
         else:
             raise ValueError("kernels of 1 or 2 dimensions are supported")
         return state
 
     @staticmethod
     def apply(state: dict, f: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
-        """The kernel of an initialised state applied to f of shape (P, T, *shape)."""
-        total = state["_c_gi"] * f.sum(axis=tuple(range(2, f.ndim)), keepdims=True)
+        """The kernel of an initialised state applied to f of shape (P, T, *shape).
+
+        In 2D both passes are single matrix products over all trials of a parameter set,
+        on the (P, Y, T, X) memory of field arrays (`field_array`): x then y, as
+        COSIVINA's LateralInteractions2D."""
         if f.ndim == 3:
             out = np.matmul(f, state["_matrix_t"], out=out)
-            out += total
+            out += state["_c_gi"] * f.sum(axis=-1, keepdims=True)
             return out
         n_sets, n_trials, ny, nx = f.shape
         if out is None:
-            out = np.empty_like(f)
-        mx, my = state["_mx"], state["_my"]
-        # a few parameter sets at a time keep the operands in cache (about 20% faster at P=200)
+            out = field_array((n_sets, n_trials), (ny, nx), f.dtype)
+        rows_f, rows_out = _rows_outside(f), out.transpose(0, 2, 1, 3)
+        # the global term: rows summed first, in the order memory holds them
+        total = state["_c_gi"] * rows_f.sum(axis=1).sum(axis=-1)[..., None, None]
+        if not rows_out.flags.c_contiguous:
+            raise ValueError("the kernel's output must be a field array (field_array)")
+        mx, my, passes = state["_mx"], state["_my"], state["_passes"]
+        # a few parameter sets at a time keep the operands in cache (benchmarks/)
         for start in range(0, n_sets, CHUNK):
             part = slice(start, start + CHUNK)
-            passed = np.matmul(f[part].reshape(-1, n_trials * ny, nx), mx[part])  # (p, T*ny, 2nx)
-            passed = passed.reshape(-1, n_trials, ny, 2 * nx)
-            exc = np.matmul(my[part, None, :, :ny], passed[..., :nx])
-            exc += np.matmul(my[part, None, :, ny:], passed[..., nx:])
-            out[part] = exc
+            p = len(range(n_sets)[part])
+            flat, both = rows_f[part].reshape(p, ny * n_trials, nx), passes[:p]
+            np.matmul(flat, mx[part, 0], out=both[:, 0])
+            np.matmul(flat, mx[part, 1], out=both[:, 1])
+            np.matmul(
+                my[part],
+                both.reshape(p, 2 * ny, n_trials * nx),
+                out=rows_out[part].reshape(p, ny, n_trials * nx),
+            )
         out += total
         return out
 
@@ -367,15 +449,19 @@ class ModulatedField:
         tau, beta = (
             _expand(per_set(v, n_sets, dtype), len(self.shape)) for v in (self.tau, self.beta)
         )
-        zeros = np.zeros((n_sets, n_trials, *self.shape), dtype=dtype)
+        batch = (n_sets, n_trials)
+        deviation, activation, output, buffer = (
+            field_array(batch, self.shape, dtype) for _ in range(4)
+        )
+        deviation[...], activation[...], output[...] = 0, 0, 0.5
         return {
-            "deviation": zeros,
-            "activation": zeros.copy(),
-            "output": np.full_like(zeros, 0.5),
+            "deviation": deviation,
+            "activation": activation,
+            "output": output,
             "_tau": tau,
             "_half_beta": beta / 2,
             "_rate": np.empty_like(tau),
-            "_buffer": np.empty_like(zeros),
+            "_buffer": buffer,
         }
 
     def step(self, state: dict, inputs: list[np.ndarray], time: int, dt: float) -> None:

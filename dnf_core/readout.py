@@ -13,13 +13,16 @@ def activation_at(field: np.ndarray, locations: np.ndarray) -> np.ndarray:
     Locations are 0-based cells; fractional ones are rounded to the nearest cell and
     clipped to the field.
     """
-    shape = field.shape[-locations.shape[-1] :]
+    ndim = locations.shape[-1]
+    shape = field.shape[-ndim:]
     cells = np.clip(np.rint(locations).astype(int), 0, np.array(shape) - 1)
-    batch = field.shape[: field.ndim - len(shape)]
-    flat = field.reshape(*batch, -1)
-    index = np.ravel_multi_index(tuple(np.moveaxis(cells, -1, 0)), shape)
-    index = np.broadcast_to(index, (*batch, index.shape[-1]))
-    return np.take_along_axis(flat, index, axis=-1)
+    batch = field.shape[: field.ndim - ndim]
+    # index the cells directly (a field array's memory need not be in (..., *shape) order)
+    lead = np.broadcast_shapes(batch, cells.shape[:-2])
+    field = np.broadcast_to(field, (*lead, *shape))
+    grids = np.meshgrid(*(np.arange(n) for n in lead), indexing="ij", sparse=True)
+    cells = np.broadcast_to(cells, (*lead, *cells.shape[-2:]))
+    return field[(*(g[..., None] for g in grids), *np.moveaxis(cells, -1, 0))]
 
 
 def best_candidate(
