@@ -10,31 +10,29 @@ from dnf_core.elements import (
     GaussStimulus,
     MemoryTrace,
     MixtureKernel,
-    ModulatedField,
     NeuralField,
-    ScheduledInput,
     gauss_kernel,
 )
 from dnf_core.kernels import axis_operator, gauss_profile, gauss_taps, kernel_range
 from dnf_core.parallel import ShardedSimulation, split_sets
-from dnf_core.readout import NO_DECISION, activation_at, best_candidate
+from dnf_core.readout import NO_DECISION, SEVERAL, activation_at, best_candidate, selected_candidate
 from dnf_core.simulation import Simulation
 
 __all__ = [
     "NO_DECISION",
+    "SEVERAL",
     "Architecture",
     "Connection",
     "GaussStimulus",
     "MemoryTrace",
     "MixtureKernel",
-    "ModulatedField",
     "NeuralField",
-    "ScheduledInput",
     "ShardedSimulation",
     "Simulation",
     "activation_at",
     "axis_operator",
     "best_candidate",
+    "selected_candidate",
     "gauss_kernel",
     "gauss_profile",
     "gauss_taps",

@@ -38,7 +38,7 @@ class ColourFieldSettings:
     tau: float = 2.0
     h: float = -2.0
     beta: float = 4.0
-    c_e: float = 12.0
+    c_e: float = 4.0  # input-driven peaks: a colour shown earlier does not block the next
     s_e: float = 2.0
     c_gi: float = -1.0
     input_sigma: float = 2.0

@@ -1,216 +1,200 @@
-"""The negotiation layer (Section 4.5.4, Fig 3.1), on top of the trained policy models.
+"""The negotiation layer (Section 4.5.4, Fig 3.1): the agent's own model and its internal
+simulation of the partner, coupled so that they negotiate.
 
-"A simulation of the predicted partners' actions runs simultaneously with the 'own' model
-... and their outcome is fed into the negotiation layer", whose interaction kernel W (Eq
-4.1-4.2) "can either inhibit or excite the outcome of either model". Here:
+"The interaction kernel (W(x, y) in Eq 4.1) of two DNFs of the own agent model and the
+partner model is adjusted ... The input to the interaction kernel for the own decision would
+be the outcome of the predicted decision of the partner and vice versa", so that "if one of
+the agents is approaching the block faster this would lead to inhibition of the other
+agent's decision and excitation of the faster-approaching agent's decision". Here:
 
-- the own policy field (the agent's trained model, fed its own wrist) and the partner
-  field (the same trained model fed the partner's wrist: the internal simulation) keep their
-  fitted parameters; their activations are computed once and recorded
-  (`dnf_core.policies.policy_activation`);
-- two negotiation fields ride on those activations (`ModulatedField`: activation = policy
-  activation + a deviation d with tau dd/dt = -d + coupling), and each field's output drives
-  the other's deviation through a full Eq 4.2 kernel: local excitation c_e G(s_e), local
-  inhibition c_i G(s_i), a global term c_gi of either sign;
-- the agent's decision is read off its negotiation field as off a policy field (Section
-  4.7): the on-table block with the highest supra-threshold activation.
+- two table fields (Eq 4.1), the own (fed the agent's wrist) and the partner (fed the
+  partner's wrist: the internal simulation), each with the blocks on the table (on the colour
+  shortlist) as stimuli and the trained policy's lateral kernel, which keeps each field
+  selective as its individual fit made it;
+- each field's output drives the other through a coupling kernel of Eq 4.2's form: local
+  excitation c_e G(s_e), local inhibition c_i G(s_i) and a global term c_gi of either sign
+  (the kernel "can either inhibit or excite");
+- the layer's nine parameters are Section 4.6's nine per field: the fields' tau, h, beta and
+  wrist width s_w, and the coupling's c_e, s_e, c_i, s_i, c_gi. Both fields share them: the
+  partner is simulated with the agent's own kind of model.
 
-The layer's parameters (NEGOTIATION_PARAMETERS) are its fields' time scale and slope and the
-coupling kernel, one set for both directions. With the coupling off (c_e = c_i = c_gi = 0)
-the deviations stay 0 and the layer makes exactly the decisions of the policy fields under
-it. Every parameter is a (P,) array, as in `dnf_core.policies`.
+With the coupling off (c_e = c_i = c_gi = 0) and the fields' tau, h, beta, s_w at the
+policy's, each field is the trained policy field exactly, so the layer makes the individual
+models' decisions (`as_policy`). By symmetry, the partner field of agent A's layer is agent
+B's own field. Decisions are read off both fields as off a policy field
+(`dnf_core.policies.read_decisions`). Every parameter is a (P,) array, as in
+`dnf_core.policies`; the policy is one parameter set.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
 
 import numpy as np
 
 from dnf_core.architecture import Architecture
-from dnf_core.elements import ModulatedField, ScheduledInput
 from dnf_core.policies import (
     NO_BLOCK,
+    PARAMETERS,
+    SampleClock,
     Scenes,
     StimulusSettings,
+    block_stimulus,
     mixture_kernel,
-    policy_activation,
+    neural_field,
     read_decisions,
+    wrist_stimulus,
 )
 from dnf_core.simulation import Simulation
 
-NEGOTIATION_PARAMETERS: tuple[str, ...] = ("tau", "beta", "c_e", "s_e", "c_i", "s_i", "c_gi")
+NEGOTIATION_PARAMETERS: tuple[str, ...] = PARAMETERS  # Section 4.6's nine, per field
+FIELD_PARAMETERS: tuple[str, ...] = ("tau", "h", "beta", "s_w")  # the fields' own
+COUPLING_PARAMETERS: tuple[str, ...] = ("c_e", "s_e", "c_i", "s_i", "c_gi")  # the kernel W
+LATERAL = ("c_e", "s_e", "c_i", "s_i", "c_gi")  # the policy's, inside each field
 
 
-@dataclass(frozen=True)
-class LayerInputs:
-    """What the layer runs on, for T rows (an agent in a trial each).
-
-    own, partner (T, S * substeps, *shape): the policy fields' activations after every
-    step, fed the agent's and the partner's wrist; blocks (T, K, 2); present (T, S, K);
-    valid (T, S); labels (T, S) the agent's next block; partner_labels (T, S) the
-    partner's next block at the same samples (for the partner field's score).
-    """
-
-    own: np.ndarray
-    partner: np.ndarray
-    blocks: np.ndarray
-    present: np.ndarray
-    valid: np.ndarray
-    labels: np.ndarray
-    partner_labels: np.ndarray
-    substeps: int = 1
-
-    @property
-    def n_trials(self) -> int:
-        return self.blocks.shape[0]
-
-    def subset(self, rows: np.ndarray) -> LayerInputs:
-        """Some rows only, without the padding after the longest of them."""
-        n = int(self.valid[rows].sum(axis=1).max()) if len(rows) else 0
-        steps = n * self.substeps
-        return LayerInputs(
-            self.own[rows, :steps],
-            self.partner[rows, :steps],
-            self.blocks[rows],
-            self.present[rows, :n],
-            self.valid[rows, :n],
-            self.labels[rows, :n],
-            self.partner_labels[rows, :n],
-            self.substeps,
-        )
-
-    def length_buckets(self, buckets: int) -> list[np.ndarray]:
-        """Row indices in about equal groups of similar length (shortest first)."""
-        order = np.argsort(self.valid.sum(axis=1), kind="stable")
-        return [p for p in np.array_split(order, min(buckets, self.n_trials)) if p.size]
+def _sets(params: Mapping, names=PARAMETERS) -> dict[str, np.ndarray]:
+    return {k: np.atleast_1d(np.asarray(params[k], dtype=float)) for k in names}
 
 
-def layer_inputs(
-    policy: dict[str, np.ndarray],
+def as_policy(policy: Mapping) -> dict[str, np.ndarray]:
+    """The layer that is the policy itself: its fields' parameters, no coupling."""
+    policy = _sets(policy)
+    return {**{k: policy[k][:1] for k in FIELD_PARAMETERS}, **uncoupled_values()}
+
+
+def uncoupled_values() -> dict[str, np.ndarray]:
+    """The coupling switched off (widths are then irrelevant)."""
+    return {"c_e": np.zeros(1), "s_e": np.ones(1), "c_i": np.zeros(1), "s_i": np.ones(1),
+            "c_gi": np.zeros(1)}  # fmt: skip
+
+
+def without_coupling(layer: Mapping) -> dict[str, np.ndarray]:
+    """A layer's fields as fitted, with the coupling switched off: what the coupling adds is
+    the difference between the layer and this."""
+    layer = _sets(layer)
+    n = len(layer["tau"])
+    off = {k: np.repeat(v, n) for k, v in uncoupled_values().items()}
+    return {**{k: layer[k] for k in FIELD_PARAMETERS}, **off}
+
+
+def layer_architecture(
+    policy: Mapping,
+    layer: Mapping,
     scenes: Scenes,
-    substeps: int = 1,
+    clock: SampleClock,
     stimuli: StimulusSettings | None = None,
-) -> LayerInputs:
-    """The layer's inputs from dyadic scenes: the trained policy (one parameter set) fed
-    each agent's wrist, and fed the partner's (the internal simulation of the partner)."""
-    partner = scenes.as_seen_by_partner()
+) -> Architecture:
+    """The own and the partner field over dyadic scenes (their wrist and partner_wrist), each
+    with the policy's lateral kernel and the layer's tau, h, beta, s_w, coupled both ways
+    through the layer's kernel."""
+    if scenes.partner_wrist is None:
+        raise ValueError("the negotiation layer needs dyadic scenes (a partner wrist)")
     stimuli = stimuli or StimulusSettings()
-    return LayerInputs(
-        own=policy_activation(policy, scenes, substeps, stimuli),
-        partner=policy_activation(policy, partner, substeps, stimuli),
-        blocks=scenes.blocks,
-        present=scenes.present,
-        valid=scenes.valid,
-        labels=scenes.labels,
-        partner_labels=partner.labels,
-        substeps=substeps,
-    )
-
-
-def layer(params: dict[str, np.ndarray], inputs: LayerInputs, clock: list[int]) -> Architecture:
-    """The two negotiation fields on the recorded policy activations, coupled both ways.
-    clock[0] is the step the recorded activations are read at (the replay advances it)."""
-
-    def recorded(array):
-        return lambda _step: array[:, clock[0]]
-
-    return layer_architecture(
-        params, inputs.own.shape[2:], recorded(inputs.own), recorded(inputs.partner)
-    )
-
-
-def layer_architecture(params: dict[str, np.ndarray], shape, own, partner) -> Architecture:
-    """The two negotiation fields riding on the activations own(step) and partner(step)
-    of the policy fields under them ((T, *shape) arrays), coupled both ways."""
+    policy, layer = _sets(policy), _sets(layer)
+    lateral = {k: policy[k][0] for k in LATERAL}  # one set, shared by every layer set
+    fields = {k: layer[k] for k in FIELD_PARAMETERS}
+    coupling = {k: layer[k] for k in COUPLING_PARAMETERS}
+    shape = scenes.shape
     elements = [
-        ScheduledInput(name="own_policy", shape=shape, values=own),
-        ScheduledInput(name="partner_policy", shape=shape, values=partner),
-        ModulatedField(name="own", shape=shape, tau=params["tau"], beta=params["beta"]),
-        ModulatedField(name="partner", shape=shape, tau=params["tau"], beta=params["beta"]),
-        mixture_kernel("partner_to_own", shape, params),
-        mixture_kernel("own_to_partner", shape, params),
+        block_stimulus("blocks", scenes, clock, stimuli),
+        wrist_stimulus("own_wrist", scenes.wrist, fields["s_w"], shape, clock, stimuli),
+        wrist_stimulus("partner_wrist", scenes.partner_wrist, fields["s_w"], shape, clock, stimuli),
+        neural_field("own", shape, fields),
+        neural_field("partner", shape, fields),
+        mixture_kernel("own_lateral", shape, lateral),
+        mixture_kernel("partner_lateral", shape, lateral),
+        mixture_kernel("partner_to_own", shape, coupling),
+        mixture_kernel("own_to_partner", shape, coupling),
     ]
     links = [
-        ("own_policy", "own"),  # a modulated field's first input is its base
+        ("blocks", "own"),
+        ("own_wrist", "own"),
+        ("own_lateral", "own"),
         ("partner_to_own", "own"),
-        ("partner_policy", "partner"),
+        ("blocks", "partner"),
+        ("partner_wrist", "partner"),
+        ("partner_lateral", "partner"),
         ("own_to_partner", "partner"),
+        ("own", "own_lateral"),
+        ("partner", "partner_lateral"),
         ("partner", "partner_to_own"),
         ("own", "own_to_partner"),
     ]
     return Architecture.from_links(elements, links)
 
 
-def replay_layer(
-    params: dict[str, np.ndarray], inputs: LayerInputs, dtype: type = np.float32
-) -> tuple[np.ndarray, np.ndarray]:
-    """Decisions of the own and the partner negotiation field per parameter set, row and
-    sample: two (P, T, S) arrays of blocks 1..K or NO_BLOCK."""
-    params = {k: np.atleast_1d(np.asarray(params[k], dtype=float)) for k in NEGOTIATION_PARAMETERS}
-    n_sets, (n_trials, n_samples) = len(params["tau"]), inputs.valid.shape
-    clock = [0]
-    sim = Simulation(layer(params, inputs, clock), n_sets=n_sets, n_trials=n_trials, dtype=dtype)
-    own = np.full((n_sets, n_trials, n_samples), NO_BLOCK, dtype=np.int8)
-    partner = np.full_like(own, NO_BLOCK)
-    for sample in range(n_samples):
-        for k in range(inputs.substeps):
-            clock[0] = sample * inputs.substeps + k
+def _stepped(policy, layer, scenes: Scenes, substeps: int, stimuli, dtype):
+    """The layer run over the scenes' samples: (sample, substep, simulation) after each step."""
+    clock = SampleClock()
+    n_sets = len(np.atleast_1d(layer["tau"]))
+    sim = Simulation(
+        layer_architecture(policy, layer, scenes, clock, stimuli),
+        n_sets=n_sets,
+        n_trials=scenes.n_trials,
+        dtype=dtype,
+    )
+    for sample in range(scenes.n_samples):
+        clock.sample = sample
+        for k in range(substeps):
             sim.step()
-        present = inputs.present[:, sample]
-        own[..., sample] = read_decisions(sim.get("own", "activation"), inputs.blocks, present)
-        partner[..., sample] = read_decisions(
-            sim.get("partner", "activation"), inputs.blocks, present
-        )
+            yield sample, k, sim
+
+
+def replay_layer(
+    policy: Mapping,
+    layer: Mapping,
+    scenes: Scenes,
+    substeps: int = 1,
+    stimuli: StimulusSettings | None = None,
+    dtype: type = np.float32,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Decisions of the own and the partner field per layer parameter set, trial and sample:
+    two (P, T, S) arrays of blocks 1..K, NO_BLOCK or UNDECIDED."""
+    n_sets = len(np.atleast_1d(layer["tau"]))
+    own = np.full((n_sets, scenes.n_trials, scenes.n_samples), NO_BLOCK, dtype=np.int8)
+    partner = np.full_like(own, NO_BLOCK)
+    for sample, k, sim in _stepped(policy, layer, scenes, substeps, stimuli, dtype):
+        if k == substeps - 1:
+            present = scenes.present[:, sample]
+            own[..., sample] = read_decisions(sim.get("own", "activation"), scenes.blocks, present)
+            partner[..., sample] = read_decisions(
+                sim.get("partner", "activation"), scenes.blocks, present
+            )
     return own, partner
 
 
 def record_layer(
-    params: dict[str, np.ndarray], inputs: LayerInputs, samples: list[int], field: str = "own"
-) -> np.ndarray:
-    """Activation of one negotiation field ("own" or "partner") after each of the given
-    samples, in increasing order, for the first parameter set: (len(samples), T, *shape).
+    policy: Mapping,
+    layer: Mapping,
+    scenes: Scenes,
+    samples: list[int],
+    substeps: int = 1,
+    stimuli: StimulusSettings | None = None,
+) -> dict[str, np.ndarray]:
+    """Activation of the own and the partner field after each of the given samples, in
+    increasing order, for the first layer set: {"own", "partner"} -> (len(samples), T, *shape).
     For figures."""
     samples = sorted(set(samples))
-    params = {
-        k: np.atleast_1d(np.asarray(params[k], dtype=float))[:1] for k in NEGOTIATION_PARAMETERS
-    }
-    clock = [0]
-    sim = Simulation(layer(params, inputs, clock), n_trials=inputs.n_trials)
-    frames = []
-    for sample in range(max(samples) + 1):
-        for k in range(inputs.substeps):
-            clock[0] = sample * inputs.substeps + k
-            sim.step()
-        if sample in samples:
-            frames.append(sim.get(field, "activation")[0].copy())
-    return np.stack(frames)
+    first = {k: np.atleast_1d(np.asarray(layer[k], dtype=float))[:1] for k in PARAMETERS}
+    frames: dict[str, list] = {"own": [], "partner": []}
+    for sample, k, sim in _stepped(policy, first, scenes, substeps, stimuli, np.float32):
+        if k == substeps - 1 and sample in samples:
+            for name in frames:
+                frames[name].append(sim.get(name, "activation")[0].copy())
+        if sample >= samples[-1]:
+            break
+    return {name: np.stack(v) for name, v in frames.items()}
 
 
-def policy_decisions(inputs: LayerInputs) -> tuple[np.ndarray, np.ndarray]:
-    """The decisions of the policy fields under the layer, read off their recorded
-    activations (the individual models alone: the layer with no coupling), (T, S) each:
-    the agent's own, and its simulation of the partner."""
-    ends = slice(inputs.substeps - 1, None, inputs.substeps)  # after each sample's last step
-    present = inputs.present
-    return tuple(
-        np.moveaxis(
-            read_decisions(
-                np.moveaxis(field[:, ends], 1, 0), inputs.blocks, np.moveaxis(present, 1, 0)
-            ),
-            0,
-            1,
-        )
-        for field in (inputs.own, inputs.partner)
-    )
-
-
-def layer_error(params: dict[str, np.ndarray], inputs: LayerInputs, buckets: int = 4) -> np.ndarray:
-    """Eq 4.5's error of the own decisions per parameter set, replaying rows of similar
-    length together."""
+def layer_error(
+    policy: Mapping, layer: Mapping, scenes: Scenes, buckets: int = 4, **replay_options
+) -> np.ndarray:
+    """Eq 4.5's error of the own decisions per layer parameter set, replaying trials of
+    similar length together."""
     wrong = 0
-    for rows in inputs.length_buckets(buckets):
-        part = inputs.subset(rows)
-        own, _ = replay_layer(params, part)
+    for trials in scenes.length_buckets(buckets):
+        part = scenes.subset(trials).trimmed()
+        own, _ = replay_layer(policy, layer, part, **replay_options)
         wrong = wrong + ((own != part.labels[None]) & part.valid[None]).sum(axis=(1, 2))
-    return wrong / inputs.valid.sum()
+    return wrong / scenes.valid.sum()

@@ -2,8 +2,9 @@
 
 A replay feeds recorded scenes (block positions, which blocks are still on the table, the
 wrist) into a 2D field over the table top, one field step per recorded sample, and reads
-the predicted block off the field after each sample (Section 4.7): the on-table block
-whose cell carries the highest supra-threshold activation, or no decision.
+the predicted block off the field after each sample (Sections 4.7-4.8): the on-table block
+under the field's one supra-threshold peak, no block where none is above threshold, and
+"undecided" where several are (a field that has not selected is never right).
 
 - Distance policy (4.5.1): stimuli at every block on the table and at the wrist (width s_w).
 - Policy integrator (4.5.3): the same field, but only the blocks on the colour policy's
@@ -25,12 +26,13 @@ import numpy as np
 
 from dnf_core.architecture import Architecture
 from dnf_core.elements import GaussStimulus, MixtureKernel, NeuralField
-from dnf_core.readout import NO_DECISION, activation_at, best_candidate
+from dnf_core.readout import SEVERAL, activation_at, selected_candidate
 from dnf_core.simulation import Simulation
 
 # Section 4.6: the nine parameters the GA tunes per field.
 PARAMETERS: tuple[str, ...] = ("tau", "h", "c_e", "s_e", "c_i", "s_i", "beta", "c_gi", "s_w")
-NO_BLOCK = 0  # the label and prediction "no block" (none left, or no decision)
+NO_BLOCK = 0  # the label and prediction "no block" (none left, or no block above threshold)
+UNDECIDED = -1  # the prediction where several blocks are above threshold; never a label
 
 
 @dataclass(frozen=True)
@@ -101,7 +103,7 @@ class Scenes:
 class StimulusSettings:
     """Fixed stimulus properties (Section 4.8: block width constant, 0.5 in the thesis's units)."""
 
-    block_sigma: float = 1.0
+    block_sigma: float = 0.5
     block_amplitude: float = 3.0
     wrist_amplitude: float = 3.0
 
@@ -113,19 +115,45 @@ class SampleClock:
     sample: int = 0
 
 
-def _wrist_stimulus(name, wrists, params, scenes, clock, stimuli) -> GaussStimulus:
-    n_sets = len(params["tau"])
+def wrist_stimulus(
+    name: str,
+    wrists: np.ndarray,
+    s_w: np.ndarray,
+    shape: tuple[int, int],
+    clock: SampleClock,
+    stimuli: StimulusSettings,
+) -> GaussStimulus:
+    """A bump of width s_w (P,) at the wrist (T, S, 2) of the clock's sample."""
+    s_w = np.asarray(s_w, dtype=float)
+    n_sets = len(s_w)
 
     def position(_step: int) -> np.ndarray:
-        at = wrists[:, clock.sample, None, :]  # (T, 1, 2)
-        return np.broadcast_to(at, (n_sets, *at.shape))
+        return wrists[None, :, clock.sample, None, :]  # (1, T, 1, 2): shared by every set
+
+    return GaussStimulus(
+        name=name,
+        shape=shape,
+        positions=position,
+        sigma=s_w.reshape(n_sets, 1, 1, 1),
+        amplitude=stimuli.wrist_amplitude,
+        circular=False,
+    )
+
+
+def block_stimulus(
+    name: str, scenes: Scenes, clock: SampleClock, stimuli: StimulusSettings
+) -> GaussStimulus:
+    """Bumps at the blocks on the table (on the shortlist) at the clock's sample."""
+
+    def amplitude(_step: int) -> np.ndarray:
+        return stimuli.block_amplitude * scenes.present[:, clock.sample]
 
     return GaussStimulus(
         name=name,
         shape=scenes.shape,
-        positions=position,
-        sigma=np.asarray(params["s_w"], dtype=float).reshape(n_sets, 1, 1, 1),
-        amplitude=stimuli.wrist_amplitude,
+        positions=scenes.blocks,
+        sigma=stimuli.block_sigma,
+        amplitude=amplitude,
         circular=False,
     )
 
@@ -144,6 +172,13 @@ def mixture_kernel(name: str, shape, params) -> MixtureKernel:
     )
 
 
+def neural_field(name: str, shape, params) -> NeuralField:
+    """Eq 4.1's field with the parameter sets' tau, h and beta."""
+    return NeuralField(
+        name=name, shape=shape, tau=params["tau"], h=params["h"], beta=params["beta"]
+    )
+
+
 def table_field(
     params: dict[str, np.ndarray],
     scenes: Scenes,
@@ -152,24 +187,10 @@ def table_field(
 ) -> Architecture:
     """The 2D table-top field of Eq 4.1-4.2 with block and wrist stimuli (Distance policy;
     the integrator when `scenes.present` is the colour shortlist)."""
-
-    def block_amplitude(_step: int) -> np.ndarray:
-        return stimuli.block_amplitude * scenes.present[:, clock.sample]
-
-    blocks = GaussStimulus(
-        name="blocks",
-        shape=scenes.shape,
-        positions=scenes.blocks,
-        sigma=stimuli.block_sigma,
-        amplitude=block_amplitude,
-        circular=False,
-    )
     elements = [
-        blocks,
-        _wrist_stimulus("wrist", scenes.wrist, params, scenes, clock, stimuli),
-        NeuralField(
-            name="u", shape=scenes.shape, tau=params["tau"], h=params["h"], beta=params["beta"]
-        ),
+        block_stimulus("blocks", scenes, clock, stimuli),
+        wrist_stimulus("wrist", scenes.wrist, params["s_w"], scenes.shape, clock, stimuli),
+        neural_field("u", scenes.shape, params),
         mixture_kernel("lateral", scenes.shape, params),
     ]
     links = [("blocks", "u"), ("wrist", "u"), ("u", "lateral"), ("lateral", "u")]
@@ -181,12 +202,24 @@ def _as_sets(params: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 
 def read_decisions(activation: np.ndarray, blocks: np.ndarray, present: np.ndarray) -> np.ndarray:
-    """Section 4.7's readout: the block (1..K) whose cell carries the highest supra-threshold
-    activation among those present, else NO_BLOCK. activation (..., T, *shape), blocks
+    """Section 4.8's readout: the block (1..K) under the field's supra-threshold peak, the
+    only block on the table whose cell is above threshold; NO_BLOCK where none is, UNDECIDED
+    where several are (the field has not selected). activation (..., T, *shape), blocks
     (T, K, 2), present (T, K) -> (..., T)."""
-    values = activation_at(activation, blocks)
-    best = best_candidate(values, 0.0, valid=present)
-    return np.where(best == NO_DECISION, NO_BLOCK, best + 1)
+    chosen = selected_candidate(activation_at(activation, blocks), 0.0, valid=present)
+    return np.select([chosen >= 0, chosen == SEVERAL], [chosen + 1, UNDECIDED], NO_BLOCK)
+
+
+def regime_shares(predictions: np.ndarray, valid: np.ndarray) -> dict[str, float]:
+    """Share of valid samples whose field holds no block above threshold, one, and several
+    (the selective regime of Section 4.8 is one or none at almost every sample)."""
+    decided = predictions[..., valid] if predictions.ndim == valid.ndim else predictions[valid]
+    n = max(decided.size, 1)
+    return {
+        "none": float((decided == NO_BLOCK).sum() / n),
+        "one": float((decided > 0).sum() / n),
+        "several": float((decided == UNDECIDED).sum() / n),
+    }
 
 
 def _stepped(
@@ -197,7 +230,7 @@ def _stepped(
     dtype: type,
 ) -> Iterator[tuple[int, int, Simulation]]:
     """The policy field run over the scenes' samples, one parameter set per entry of params:
-    (sample, substep, simulation) after every step, for replay and policy_activation."""
+    (sample, substep, simulation) after every step, for replay and record_activation."""
     clock = SampleClock()
     sim = Simulation(
         table_field(params, scenes, clock, stimuli),
@@ -229,22 +262,6 @@ def replay(
                 sim.get("u", "activation"), scenes.blocks, scenes.present[:, sample]
             )
     return predictions
-
-
-def policy_activation(
-    params: dict[str, np.ndarray],
-    scenes: Scenes,
-    substeps: int = 1,
-    stimuli: StimulusSettings = StimulusSettings(),
-    dtype: type = np.float32,
-) -> np.ndarray:
-    """The activation of one trained policy field after every step, (T, S * substeps,
-    *shape): what the negotiation layer rides on (`dnf_core.negotiation`)."""
-    params = {k: v[:1] for k, v in _as_sets(params).items()}
-    out = np.empty((scenes.n_trials, scenes.n_samples * substeps, *scenes.shape), dtype=dtype)
-    for sample, k, sim in _stepped(params, scenes, substeps, stimuli, dtype):
-        out[:, sample * substeps + k] = sim.get("u", "activation")[0]
-    return out
 
 
 def replay_error(
@@ -286,5 +303,13 @@ def record_activation(
     """Activation of the field after each of the given samples, in increasing order, for
     the first parameter set: (len(samples), T, *shape). For figures."""
     samples = sorted(set(samples))
-    steps = policy_activation(params, scenes, substeps, stimuli or StimulusSettings())
-    return np.moveaxis(steps[:, [(s + 1) * substeps - 1 for s in samples]], 1, 0)
+    params = {k: v[:1] for k, v in _as_sets(params).items()}
+    frames = []
+    for sample, k, sim in _stepped(
+        params, scenes, substeps, stimuli or StimulusSettings(), np.float32
+    ):
+        if k == substeps - 1 and sample in samples:
+            frames.append(sim.get("u", "activation")[0].copy())
+        if sample >= samples[-1]:
+            break
+    return np.stack(frames)

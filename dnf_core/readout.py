@@ -1,10 +1,19 @@
-"""Reading decisions off a field (Section 4.5): activation at locations, best candidate."""
+"""Reading decisions off a field (Section 4.5): activation at locations, the one candidate
+above threshold.
+
+Section 4.8 reads a decision as the peak on the approached block: a candidate is chosen
+when its location carries supra-threshold activation and no other does. A field with
+global inhibition selects, so it holds one such peak or none; a field with several
+candidates above threshold has not decided (SEVERAL), which is neither a choice nor "no
+decision".
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
 NO_DECISION = -1
+SEVERAL = -2
 
 
 def activation_at(field: np.ndarray, locations: np.ndarray) -> np.ndarray:
@@ -23,6 +32,31 @@ def activation_at(field: np.ndarray, locations: np.ndarray) -> np.ndarray:
     grids = np.meshgrid(*(np.arange(n) for n in lead), indexing="ij", sparse=True)
     cells = np.broadcast_to(cells, (*lead, *cells.shape[-2:]))
     return field[(*(g[..., None] for g in grids), *np.moveaxis(cells, -1, 0))]
+
+
+def candidates_above(
+    values: np.ndarray, threshold: float = 0.0, valid: np.ndarray | None = None
+) -> np.ndarray:
+    """How many candidates (last axis) are above threshold; ``valid`` masks some out."""
+    above = np.asarray(values) > threshold
+    if valid is not None:
+        above &= valid
+    return above.sum(axis=-1)
+
+
+def selected_candidate(
+    values: np.ndarray, threshold: float = 0.0, valid: np.ndarray | None = None
+) -> np.ndarray:
+    """Index of the one candidate above threshold, along the last axis; ``NO_DECISION``
+    where none is above it and ``SEVERAL`` where more than one is. ``valid`` masks
+    candidates out (False)."""
+    values = np.asarray(values)
+    above = values > threshold
+    if valid is not None:
+        above &= valid
+    count = above.sum(axis=-1)
+    index = np.argmax(above, axis=-1)
+    return np.where(count == 1, index, np.where(count == 0, NO_DECISION, SEVERAL))
 
 
 def best_candidate(

@@ -5,15 +5,18 @@ import pytest
 
 from dnf_core.policies import (
     NO_BLOCK,
+    UNDECIDED,
     Scenes,
     accuracy_per_trial,
     error_rate,
+    regime_shares,
     replay,
     replay_error,
 )
 
 SHAPE = (20, 30)
-# A field that forms one peak where block and wrist stimuli add up, and none at a lone block.
+# A field that forms one peak where block and wrist stimuli add up, and none at a lone block;
+# its global inhibition lets only one of two nearby blocks win.
 SELECTIVE = dict(
     tau=[5.0],
     h=[-4.0],
@@ -22,7 +25,7 @@ SELECTIVE = dict(
     c_i=[5.0],
     s_i=[6.0],
     beta=[4.0],
-    c_gi=[-0.01],
+    c_gi=[-0.2],
     s_w=[3.0],
 )
 
@@ -62,10 +65,26 @@ def test_a_removed_block_cannot_be_predicted():
 
 def test_integrator_chooses_by_distance_within_the_shortlist():
     # the wrist is nearest block 3, but only blocks 1 and 2 are on the colour shortlist
-    wide = {**SELECTIVE, "s_w": [5.0]}
+    wide = {**SELECTIVE, "s_w": [4.0]}
     assert replay(wide, scene((11, 21)))[0, 0, -1] == 3
     present = np.tile([True, True, False], (40, 1))
     assert replay(wide, scene((11, 21), present=present, label=2))[0, 0, -1] == 2
+
+
+def test_a_field_that_does_not_select_has_not_decided():
+    # the wrist between blocks 2 and 3: with global inhibition the nearer wins; with almost
+    # none both are above threshold, and the readout says so instead of taking the higher
+    wide = {**SELECTIVE, "s_w": [4.0]}
+    assert replay(wide, scene((11, 21)))[0, 0, -1] == 3
+    weak = replay({**wide, "c_gi": [-0.01]}, scene((11, 21)))[0, 0]
+    assert weak[-1] == UNDECIDED
+
+
+def test_the_regime_is_the_share_of_samples_with_no_one_and_several_blocks_above_threshold():
+    predictions = np.array([[[0, 0, 3, 3, 3, UNDECIDED, 0, 2]]])
+    valid = np.array([[True] * 7 + [False]])
+    shares = regime_shares(predictions[0], valid)
+    assert shares == pytest.approx({"none": 3 / 7, "one": 3 / 7, "several": 1 / 7})
 
 
 def test_error_and_accuracy_follow_eq_4_4_to_4_7():
