@@ -1,6 +1,9 @@
 """The Colour policy field on hand-made scenes: the demonstrated order, a pair left."""
 
+import itertools
+
 import numpy as np
+import pytest
 
 from dnf_core.colour_policy import ColourFieldSettings, demonstrate, select_colours
 from dnf_core.readout import NO_DECISION
@@ -43,3 +46,18 @@ def test_another_demonstrated_order_gives_another_choice():
 def test_nothing_on_the_table_means_no_choice():
     trace = demonstrate([0, 1, 2, 3], 4)
     assert (select_colours(trace, np.zeros((2, 4, 4), bool)) == NO_DECISION).all()
+
+
+@pytest.mark.parametrize("n_colours", [2, 3, 4, 5])
+def test_every_order_of_2_to_5_colours_picks_the_earliest_colour_left(n_colours):
+    """For every demonstrated order and every set of colours left on the table (held for
+    three samples), the field selects the colour demonstrated earliest among them."""
+    subsets = np.array(
+        [m for m in itertools.product([False, True], repeat=n_colours) if any(m)], dtype=bool
+    )
+    present = np.repeat(subsets[:, None, :], 3, axis=1)
+    for order in itertools.permutations(range(n_colours)):
+        selected = select_colours(demonstrate(list(order), n_colours), present)[:, -1]
+        rank = np.argsort(order)  # rank[c]: when colour c was shown
+        expected = [min(np.flatnonzero(m), key=lambda c: rank[c]) for m in subsets]
+        np.testing.assert_array_equal(selected, expected, err_msg=f"order {order}")
