@@ -31,7 +31,9 @@ def main() -> None:
     parser.add_argument("--subset", type=int, default=8, help="participants timed both ways")
     args = parser.parse_args()
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    settings = session_settings(config["closed_loop"], config["chapter4"]["grid_cell_m"])
+    settings = session_settings(
+        config["closed_loop"], config["chapter4"]["grid_cell_m"], config["chapter4"]["substeps"]
+    )
     policy = FitResult.read(ROOT / "results/chapter4/colour_distance/r1/fit.json").parameters
     layer = FitResult.read(ROOT / "results/chapter4/negotiation_colour_distance/r1/fit.json")
     seed = config["seed"]

@@ -35,34 +35,62 @@ motion:
   downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
 
 # Chapter 4 model fits (Sections 4.5-4.8). A profile names the optimiser and its budget:
-# "thesis" is the thesis's GA (population 200, stop after 50 stall generations), "cmaes"
-# CMA-ES at a similar number of evaluations, "quick" (the default and CI's) a short GA that
-# starts from the parameters pinned in `start` (a thesis-profile fit, with its provenance).
+# "quick" (the default and CI's) IPOP-CMA-ES from the search box's centre, restarting with a
+# doubled population when a run converges or stalls; "thorough" the same with the budget the
+# shipped reference fits were made with (data/chapter4/reference_fits/); "thesis" the
+# thesis's GA (population 200, stop after 50 stall generations).
 chapter4:
   profile: quick
   profiles:
-    quick: {optimizer: ga, population: 24, max_generations: 4, stall_generations: 50}
+    quick: {optimizer: cmaes, evaluations: 500, population: 10, sigma0: 0.3, stall_generations: 20}
+    thorough: {optimizer: cmaes, evaluations: 3000, population: 10, sigma0: 0.3, stall_generations: 20}
     thesis: {optimizer: ga, population: 200, max_generations: 1000, stall_generations: 50}
-    cmaes: {optimizer: cmaes, evaluations: 20000, population: 16, sigma0: 0.25, stall_generations: 50}
-  replicates: 3                        # seeded fits of every model, for the spread over seeds
+  replicates: 2                        # seeded fits of every model, for the spread over seeds
   threads: 1                           # threads a fit scores its population on (2 for long fits)
-  start: config/chapter4_start.yaml    # pinned starting parameters (with provenance), or null
+  start: null                          # a file of pinned starting parameters (with provenance)
   grid_cell_m: 0.03                    # a 27 x 40 field over the 0.8 x 1.2 m table (assumed)
   train_share: 0.667                   # Section 4.6: two thirds of the participants train
-  substeps: 1                          # field steps per downsampled sample
+  # Field steps per downsampled sample (one sample is 0.15 s): three let a selective field
+  # settle between samples (fits with one step stay near a training error of 0.45, with
+  # three 0.38, with six 0.36: README, Chapter 4).
+  substeps: 3
   # Section 4.6: the negotiation layer trains on 3 trials of mainly serial and 3 of mainly
   # parallel (training) dyads; null trains on every trial of the training dyads.
   negotiation_training: {serial: 3, parallel: 3}
+  # The search box of every fitted parameter (widths in field cells, tau in field steps). The
+  # thesis gives none; each bound is this project's, for the reason beside it. A fitted value
+  # on a bound is marked in Table 4.2.
+  bounds:
+    policy:
+      tau: [1.0, 20.0]    # 1: the Euler step's stability (dt = 1); 20 steps: longer than a reach
+      h: [-10.0, 0.0]     # a resting level below the threshold, as Eq 4.1's h is
+      c_e: [0.0, 40.0]    # local excitation, up to what saturates a peak
+      s_e: [0.5, 6.0]     # from the block stimulus's width to 6 cells (18 cm, three blocks)
+      c_i: [0.0, 40.0]    # local inhibition, as c_e
+      s_i: [1.0, 15.0]    # up to 15 cells (45 cm): half the table's width
+      beta: [0.5, 10.0]   # the sigmoid's slope, from nearly linear to nearly a step
+      c_gi: [-3.0, 0.0]   # global inhibition (Section 3.1.12: a selection field's)
+      s_w: [0.5, 15.0]    # the wrist's width, as s_e, up to the table's half-width
+    layer:                # the negotiation fields' tau, h, beta, s_w and their coupling kernel
+      tau: [1.0, 20.0]
+      h: [-10.0, 0.0]
+      c_e: [0.0, 40.0]
+      s_e: [0.5, 6.0]
+      c_i: [0.0, 40.0]
+      s_i: [1.0, 15.0]
+      beta: [0.5, 10.0]
+      c_gi: [-1.0, 1.0]   # of either sign: the coupling "can either inhibit or excite"
+      s_w: [0.5, 15.0]
   # Parameter recovery: synthetic people who decide with a Distance DNF of known parameters
-  # (the reference scaled by seeded log-normal factors of log-SD `spread`, one set each),
-  # fitted from the search box with `profile`.
+  # (the reference, a selective field like the fitted ones, scaled by seeded log-normal
+  # factors of log-SD `spread`, one set each), fitted from the search box with `profile`.
   recovery:
     sets: 3
     participants: 6                    # Distance-condition individuals per set
     sensory_noise_m: 0.01              # SD of the wrist position a person's field senses
     spread: 0.3
-    reference: {tau: 8, h: -3, c_e: 25, s_e: 3, c_i: 20, s_i: 8, beta: 3, c_gi: -0.1, s_w: 4}
-    profile: {optimizer: ga, population: 32, max_generations: 10, stall_generations: 50}
+    reference: {tau: 7, h: -2.7, c_e: 7.4, s_e: 1.25, c_i: 12, s_i: 13, beta: 8, c_gi: -2, s_w: 10}
+    profile: quick                     # a key of chapter4.profiles
 
 # Section 4.10: the MLP and the LSTM network beside the DNF (Tables 4.4-4.5), on the DNF's
 # samples and split. A profile is a budget: "quick" (the default and CI's) a small search and

@@ -14,13 +14,11 @@ bayes_estimation:
   tune: 300
 
 chapter4:
-  replicates: 2
   profiles:
-    quick: {population: 12, max_generations: 2}
+    quick: {evaluations: 48, population: 6}
   recovery:
     sets: 2
     participants: 4
-    profile: {population: 16, max_generations: 3}
 
 closed_loop:
   participants: 6

@@ -7,6 +7,6 @@ chapter4:
   start: null
   threads: 2
   recovery:
-    profile: {population: 200, max_generations: 1000}
+    profile: thesis
 ann:
   profile: thesis

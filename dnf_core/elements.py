@@ -167,7 +167,9 @@ class GaussStimulus:
             "_base": base,
             "_amplitude": amp.copy(),
         }
-        if not callable(self.positions):
+        if callable(self.positions):
+            state["_positions"] = pos.copy()  # moving bumps: drawn again when they move
+        else:
             state["_profiles"] = profiles  # fixed bumps: drawn again only where amplitudes change
         return state
 
@@ -229,7 +231,10 @@ class GaussStimulus:
         if amp.shape != state["_amplitude"].shape:
             raise ValueError(f"{self.name}: the amplitudes changed their batch shape")
         if callable(self.positions):
-            self._draw(self._profiles(pos, sigma, base.dtype), amp, base)
+            moved = not np.array_equal(pos, state["_positions"])
+            if moved or not np.array_equal(amp, state["_amplitude"]):  # not between substeps
+                self._draw(self._profiles(pos, sigma, base.dtype), amp, base)
+                state["_positions"][...] = pos
         else:  # only the trials whose amplitudes changed (a block picked up) are drawn again
             rows = np.flatnonzero((amp != state["_amplitude"]).any(axis=(0, 2)))
             if rows.size:

@@ -182,7 +182,7 @@ def record_layer(
         if k == substeps - 1 and sample in samples:
             for name in frames:
                 frames[name].append(sim.get(name, "activation")[0].copy())
-        if sample >= samples[-1]:
+        if k == substeps - 1 and sample >= samples[-1]:
             break
     return {name: np.stack(v) for name, v in frames.items()}
 

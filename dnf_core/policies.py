@@ -310,6 +310,6 @@ def record_activation(
     ):
         if k == substeps - 1 and sample in samples:
             frames.append(sim.get("u", "activation")[0].copy())
-        if sample >= samples[-1]:
+        if k == substeps - 1 and sample >= samples[-1]:
             break
     return np.stack(frames)

@@ -36,7 +36,21 @@ def validate(config: Mapping, source: str) -> None:
                     f"{source}: key '{name}.profile': {section.get('profile')!r} is not "
                     f"defined; expected one of {sorted(section.get('profiles', {}))}"
                 )
-        start = config.get("chapter4", {}).get("start")
+        chapter4 = config.get("chapter4", {})
+        recovery = chapter4.get("recovery", {}).get("profile")
+        if recovery not in chapter4.get("profiles", {}):
+            lines.append(
+                f"{source}: key 'chapter4.recovery.profile': {recovery!r} is not defined; "
+                f"expected one of {sorted(chapter4.get('profiles', {}))}"
+            )
+        for kind, box in chapter4.get("bounds", {}).items():
+            for name, (low, high) in box.items():
+                if not low < high:
+                    lines.append(
+                        f"{source}: key 'chapter4.bounds.{kind}.{name}': [{low}, {high}] is "
+                        "empty; expected [low, high] with low < high"
+                    )
+        start = chapter4.get("start")
         if start is not None and not Path(start).is_file():
             lines.append(
                 f"{source}: key 'chapter4.start': {start!r} is not a file; expected a YAML "

@@ -44,8 +44,9 @@ tables:
     chapter: "4"
     rule: chapter4_tables
     reported: ["4.3", "text_4.11"]
-    caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants."
-    options: {precision: *accuracy_precision}
+    caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants; the conflicts each predicts per trial beside the logs' own."
+    # the accuracies as Table 4.1's; conflicts per trial are this project's rows: two decimals
+    options: {precision: {accuracy: .2f, sd: .2f, seed_sd: .2f, gain: +.2f, conflicts: .2f}}
   - id: table_4_4
     chapter: "4"
     rule: ann_tables

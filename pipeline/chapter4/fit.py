@@ -3,7 +3,7 @@ scores.
 
 - split: a seeded random 2/3 of the participants (dyads) train, the rest test;
 - search boxes: BOUNDS for the nine field parameters of a policy model,
-  NEGOTIATION_BOUNDS for the negotiation layer's seven (its coupling's global term of
+  NEGOTIATION_BOUNDS for the negotiation layer's nine (its coupling's global term of
   either sign);
 - the negotiation layer's training trials: Section 4.6's few, by dyad style;
 - scores: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes
+from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, regime_shares
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.ingest.motion import read_validated_logs
 from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
@@ -94,19 +94,25 @@ def style_balanced_trials(
     return pd.concat(chosen, ignore_index=True) if chosen else trials.iloc[:0]
 
 
+def dyad_interaction(index: TrialIndex, logs_dir: Path) -> pd.DataFrame:
+    """Per dyad and trial of these scenes, measured from the dyadic logs' wrists: conflict
+    episodes and the both-moving share (`pipeline.measures.dyads.dyad_trial_interaction`)."""
+    logs = read_validated_logs(logs_dir)
+    samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
+    return dyad_trial_interaction(samples, logs["blocks"], logs["picks"])
+
+
 def negotiation_training(
-    index: TrialIndex, split: dict[str, str], logs_dir: Path, settings
+    index: TrialIndex, split: dict[str, str], interaction: pd.DataFrame, settings
 ) -> pd.DataFrame | None:
     """The trials the negotiation layer trains on: with settings.negotiation_training
-    = {serial: n, parallel: m}, Section 4.6's style-balanced few (styles measured from the
-    dyadic logs' wrists), drawn with settings.seed; None for every trial of the training
-    dyads."""
+    = {serial: n, parallel: m}, Section 4.6's style-balanced few (styles from the dyads'
+    interaction, `dyad_interaction`), drawn with settings.seed; None for every trial of the
+    training dyads."""
     per_style = settings.negotiation_training
     if per_style is None:
         return None
-    logs = read_validated_logs(logs_dir)
-    samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
-    styles = dyad_styles(dyad_trial_interaction(samples, logs["blocks"], logs["picks"]))
+    styles = dyad_styles(interaction)
     return style_balanced_trials(index.frame, split, styles, per_style, settings.seed)
 
 
@@ -137,31 +143,68 @@ def most_frequent_block(train: Scenes) -> int:
 
 
 def per_group_accuracy(
-    predictions: np.ndarray, scenes: Scenes, index: TrialIndex, by: tuple[str, ...] = ("group",)
+    predictions: np.ndarray,
+    scenes: Scenes,
+    index: TrialIndex,
+    by: tuple[str, ...] = ("group",),
+    samples: np.ndarray | None = None,
 ) -> pd.Series:
     """Eq 4.6-4.7 per participant or dyad (or, by group and agent, per dyad member), in %
-    (samples pooled over its trials)."""
-    right = ((predictions == scenes.labels) & scenes.valid).sum(axis=1)
-    frame = index.frame.assign(right=right, n=scenes.valid.sum(axis=1))
+    (samples pooled over its trials); `samples` (T, S) restricts it to some valid samples
+    (a group with none of them is left out)."""
+    kept = scenes.valid if samples is None else scenes.valid & samples
+    right = ((predictions == scenes.labels) & kept).sum(axis=1)
+    frame = index.frame.assign(right=right, n=kept.sum(axis=1))
     totals = frame.groupby(list(by))[["right", "n"]].sum()
+    totals = totals[totals["n"] > 0]
     return 100 * totals["right"] / totals["n"]
+
+
+# Accuracy is also reported on the samples whose label is a block and on those whose label
+# is "no block" (after an agent's last grasp): a model that learns to say "no block" gains
+# only on the second kind.
+LABEL_KINDS = {
+    "block": lambda labels: labels != NO_BLOCK,
+    "no_block": lambda labels: labels == NO_BLOCK,
+}
+
+
+def _summary(groups: pd.Series, people: pd.Series) -> dict:
+    return {
+        "mean": float(groups.mean()) if groups.size else None,
+        "sd": float(people.std(ddof=1)) if people.size > 1 else None,
+        "n": int(groups.size),
+    }
 
 
 def accuracy_summary(
     predictions: np.ndarray, scenes: Scenes, index: TrialIndex, split: dict[str, str]
 ) -> dict[str, dict]:
     """Per set (train, test, all): mean accuracy over groups and, as the captions of
-    Tables 4.1 and 4.3 say, the SD over participants (dyad members for dyads)."""
-    groups = per_group_accuracy(predictions, scenes, index)
-    people = per_group_accuracy(predictions, scenes, index, ("group", "agent"))
-    person_set = people.index.get_level_values("group").map(split)
+    Tables 4.1 and 4.3 say, the SD over participants (dyad members for dyads); the same on
+    the samples whose label is a block and on those whose label is "no block" ("block",
+    "no_block"); and the field's regime, the share of samples with no block, one and
+    several above threshold ("regime")."""
     out = {}
+    group_set = index.frame["group"].map(split).to_numpy()
     for part in ("train", "test", "all"):
-        g = groups if part == "all" else groups[groups.index.map(split) == part]
-        p = people if part == "all" else people[person_set == part]
-        out[part] = {
-            "mean": float(g.mean()),
-            "sd": float(p.std(ddof=1)) if p.size > 1 else None,
-            "n": int(g.size),
-        }
+        rows = np.ones(len(group_set), bool) if part == "all" else group_set == part
+        entry = {}
+        for kind, chooser in {"all": None, **LABEL_KINDS}.items():
+            samples = None if chooser is None else chooser(scenes.labels)
+            groups = per_group_accuracy(predictions, scenes, index, samples=samples)
+            people = per_group_accuracy(predictions, scenes, index, ("group", "agent"), samples)
+            keep_g = groups.index.map(split) == part if part != "all" else slice(None)
+            keep_p = (
+                people.index.get_level_values("group").map(split) == part
+                if part != "all"
+                else slice(None)
+            )
+            summary = _summary(groups[keep_g], people[keep_p])
+            if chooser is None:
+                entry |= summary
+            else:
+                entry[kind] = summary
+        entry["regime"] = regime_shares(predictions[rows], scenes.valid[rows])
+        out[part] = entry
     return out

@@ -1,8 +1,10 @@
 """The moments of a recorded trial the Chapter 4 figures show (Figs 4.3-4.5).
 
 Fig 4.3 is a participant approaching the first block, Fig 4.4 the second after placing
-the first, Fig 4.5 two partners approaching blocks at the same time; each is taken from
-the first test participant (dyad) of the split, so the figures show held-out data.
+the first, both from the first test participant of the split. Fig 4.5 is the thesis's
+moment: two partners approaching the same block, the faster one taking it
+(`conflict_moment`), from the first test dyad (by name) that has one. Every figure shows
+held-out data.
 """
 
 from __future__ import annotations
@@ -34,10 +36,52 @@ def individual_moments(scenes: Scenes, rows: pd.DataFrame) -> tuple[int, int, in
     return row, first, second
 
 
-def joint_moment(scenes: Scenes, rows: pd.DataFrame) -> tuple[pd.DataFrame, int]:
-    """The two agents' rows of the dyad's first trial, and the sample (before either
-    agent's second grasp) at which both wrists move fastest together."""
-    rows = rows[rows["trial"] == rows["trial"].iloc[0]].sort_values("agent")
-    n = min(approach_samples(scenes.labels[r], scenes.valid[r], lead=0)[1] for r in rows["row"])
-    speeds = np.linalg.norm(np.diff(scenes.wrist[rows["row"], :n], axis=1), axis=-1)
-    return rows, int(speeds.min(axis=0).argmax()) + 1
+APPROACH_CELLS = 0.5  # how much nearer a wrist must come to a block over two samples
+
+
+def conflict_moment(scenes: Scenes, index_frame: pd.DataFrame, split: dict[str, str]):
+    """Fig 4.5's moment, by a stated rule: in the test dyads' trials (first agent's rows), a
+    sample at which both wrists have come nearer the same block on the table over the last
+    two samples (by at least APPROACH_CELLS each) and that block is the one exactly one of
+    them grasps next (the faster, who takes it); of those, the one where the two wrists are
+    nearest the block together (smallest summed distance). The first test dyad by name with
+    such a sample is taken. Returns (row, sample, block, taker) with taker "own" (the row's
+    agent) or "partner"; None when no test dyad has such a moment."""
+    frame = index_frame.assign(row=np.arange(len(index_frame)))
+    first = frame.sort_values(["group", "trial", "agent"]).drop_duplicates(["group", "trial"])
+    tests = first[first["group"].map(split) == "test"]
+    for _, rows in tests.groupby("group", sort=True):
+        best = None
+        for row in rows["row"]:
+            found = _approaches(scenes, int(row))
+            if found is not None and (best is None or found[0] < best[0]):
+                best = (found[0], int(row), *found[1:])
+        if best is not None:
+            return best[1:]
+    return None
+
+
+def _nearer(distance: np.ndarray) -> np.ndarray:
+    """(S, K) whether the wrist came nearer each block over the last two samples."""
+    return np.pad(distance[:-2] - distance[2:], ((2, 0), (0, 0))) >= APPROACH_CELLS
+
+
+def _approaches(scenes: Scenes, row: int):
+    """(summed distance, sample, block, taker) of the row's best joint approach, or None."""
+    n = int(scenes.valid[row].sum())
+    own = np.linalg.norm(scenes.wrist[row, :n, None] - scenes.blocks[row, None], axis=-1)
+    partner = np.linalg.norm(
+        scenes.partner_wrist[row, :n, None] - scenes.blocks[row, None], axis=-1
+    )
+    block = np.arange(scenes.blocks.shape[1])[None, :] + 1
+    own_takes = scenes.labels[row, :n, None] == block
+    partner_takes = scenes.partner_labels[row, :n, None] == block
+    candidate = (
+        _nearer(own) & _nearer(partner) & scenes.present[row, :n] & (own_takes ^ partner_takes)
+    )
+    if not candidate.any():
+        return None
+    summed = np.where(candidate, own + partner, np.inf)
+    sample, k = np.unravel_index(np.argmin(summed), summed.shape)
+    taker = "own" if own_takes[sample, k] else "partner"
+    return float(summed[sample, k]), int(sample), int(k) + 1, taker

@@ -1,7 +1,8 @@
-"""Minimise a fit's error with its profile's optimiser: the thesis's GA or CMA-ES.
+"""Minimise a fit's error with its profile's optimiser: the thesis's GA or IPOP-CMA-ES.
 
 A profile (config `chapter4.profiles.<name>`) names the optimiser (`ga`, the thesis's, or
-`cmaes`) and its settings (`dnf_core.genetic.GASettings`, `dnf_core.cmaes.CMASettings`).
+`cmaes`, restarting with a doubled population) and its settings
+(`dnf_core.genetic.GASettings`, `dnf_core.cmaes.CMASettings`).
 Each fit gets a seed of its own, spawned from the run's seed, the fit's id and its replicate
 (numpy SeedSequence), so fits never share an initial population. The state after every
 generation is checkpointed and resumed; the step loops run with one BLAS thread each, the
@@ -37,12 +38,16 @@ OPTIMISERS = {
 
 @dataclass(frozen=True)
 class Optimum:
-    """The best parameter vector found, its error, and what it took."""
+    """The best parameter vector found, its error, and what it took: generations,
+    evaluations, and the best error after each generation against the evaluations spent
+    (trace, [[evaluations, best error], ...]); CMA-ES's restarts (runs)."""
 
     best: np.ndarray
     score: float
     generations: int
     evaluations: int
+    trace: list = dataclasses.field(default_factory=list)
+    runs: list = dataclasses.field(default_factory=list)
 
 
 def fit_seed(base: int, fit_id: str, replicate: int) -> int:
@@ -69,23 +74,36 @@ def _evaluations(state, settings) -> int:
     return settings.population + state.generation * (settings.population - elite)
 
 
+def _trace(state, settings) -> list[list[float]]:
+    """[evaluations, best error] after each generation (the GA's generation 0 included)."""
+    if hasattr(state, "evaluation_history"):
+        spent = state.evaluation_history
+    else:
+        elite = genetic.elite_count(settings.population, settings)
+        spent = [settings.population + g * (settings.population - elite)
+                 for g in range(len(state.best_history))]  # fmt: skip
+    return [[int(e), float(b)] for e, b in zip(spent, state.best_history, strict=True)]
+
+
 def _on_generation(path: Path, key: dict, console, settings) -> Callable:
-    """Checkpoint each generation, advance the console's bar and log a line. The bar's
-    total is the earliest generation the stall rule (or the budget) can stop at, so its
-    ETA is a lower bound that moves out whenever the best error improves."""
+    """Checkpoint each generation, advance the console's bar and log a line. The GA's bar
+    counts generations up to the earliest the stall rule (or the budget) can stop at, so its
+    ETA is a lower bound that moves out whenever the best error improves; CMA-ES's counts
+    evaluations against its budget (its restarts end when `cma` says a run converged)."""
 
     def on_generation(state) -> None:
         with atomic_path(path) as tmp:
             tmp.write_bytes(pickle.dumps({"key": key, "state": state}))
-        stall = stall_count(state.best_history, settings)
-        earliest = state.generation + settings.stall_generations - stall
-        status = {
-            "best": f"{state.best_score:.4f}",
-            "mean": f"{np.mean(state.scores):.4f}",
-            "stall": f"{stall}/{settings.stall_generations}",
-        }
-        console.total = min(settings.max_generations, earliest)
-        console.n = state.generation
+        status = {"best": f"{state.best_score:.4f}", "mean": f"{np.mean(state.scores):.4f}"}
+        if isinstance(settings, cmaes.CMASettings):
+            status["run"] = f"{state.run + 1} (population {len(state.scores)})"
+            console.total, console.n = settings.evaluations, state.evaluations
+        else:
+            stall = stall_count(state.best_history, settings)
+            status["stall"] = f"{stall}/{settings.stall_generations}"
+            earliest = state.generation + settings.stall_generations - stall
+            console.total = min(settings.max_generations, earliest)
+            console.n = state.generation
         console.set_postfix(status)
         console.refresh()
         fields = " ".join(f"{k} {v}" for k, v in status.items())
@@ -126,10 +144,14 @@ def minimise(
         threadpool_limits(1),
         ThreadPoolExecutor(max_workers=workers) as executor,
         progress.bar(
-            total=min(settings.max_generations, settings.stall_generations),
+            total=(
+                settings.evaluations
+                if kind == "cmaes"
+                else min(settings.max_generations, settings.stall_generations)
+            ),
             desc=name,
-            unit="gen",
-            initial=resume.generation if resume else 0,
+            unit="eval" if kind == "cmaes" else "gen",
+            initial=(resume.evaluations if kind == "cmaes" else resume.generation) if resume else 0,
             leave=False,
         ) as console,
     ):
@@ -149,5 +171,10 @@ def minimise(
     )
     checkpoint.unlink(missing_ok=True)
     return Optimum(
-        np.asarray(state.best, dtype=float), float(state.best_score), state.generation, evaluations
+        np.asarray(state.best, dtype=float),
+        float(state.best_score),
+        state.generation,
+        evaluations,
+        _trace(state, settings),
+        list(getattr(state, "runs", [])),
     )

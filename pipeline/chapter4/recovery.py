@@ -14,7 +14,7 @@ away from its true value (a flat profile: the data cannot pin it down).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,7 +22,6 @@ import numpy as np
 
 from dnf_core.policies import PARAMETERS, replay, replay_error
 from pipeline.chapter4.fit import (
-    BOUNDS,
     accuracy_summary,
     as_params,
     box,
@@ -55,6 +54,8 @@ class RecoverySettings:
     grid_cell_m: float
     train_share: float
     downsample: int
+    substeps: int
+    bounds: Mapping[str, Sequence[float]]
 
 
 def generating_set(settings: RecoverySettings, k: int) -> dict[str, float]:
@@ -62,27 +63,27 @@ def generating_set(settings: RecoverySettings, k: int) -> dict[str, float]:
     rng = np.random.default_rng(fit_seed(settings.seed, "recovery_set", k))
     out = {}
     for name in PARAMETERS:
-        low, high = BOUNDS[name]
+        low, high = settings.bounds[name]
         value = settings.reference[name] * float(np.exp(rng.normal(0.0, settings.spread)))
         out[name] = float(np.clip(value, low + 0.05 * (high - low), high - 0.05 * (high - low)))
     return out
 
 
 def error_profiles(
-    truth: np.ndarray, scenes, points: int = PROFILE_POINTS
+    truth: np.ndarray, scenes, settings: RecoverySettings, points: int = PROFILE_POINTS
 ) -> dict[str, dict[str, list[float]]]:
     """Training error with one parameter at a time moved over its true value +-
     PROFILE_WIDTH of its box (the others at their true values; the first point is the
     truth): {parameter: {"values": [...], "error": [...]}}."""
     out = {}
     for k, name in enumerate(PARAMETERS):
-        low, high = BOUNDS[name]
+        low, high = settings.bounds[name]
         half = PROFILE_WIDTH * (high - low)
         around = np.linspace(truth[k] - half, truth[k] + half, points - 1)
         values = np.clip(np.concatenate([[truth[k]], around]), low, high)
         sets = np.repeat(truth[None], points, axis=0)
         sets[:, k] = values
-        errors = replay_error(as_params(sets), scenes, BUCKETS)
+        errors = replay_error(as_params(sets), scenes, BUCKETS, substeps=settings.substeps)
         out[name] = {"values": values.tolist(), "error": errors.tolist()}
     return out
 
@@ -91,7 +92,10 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
     """Simulate, fit and score generating set k; the record the recovery table reads."""
     truth = generating_set(settings, k)
     decider = FieldDeciderSettings(
-        truth, grid_cell_m=settings.grid_cell_m, sensory_noise_m=settings.sensory_noise_m
+        truth,
+        grid_cell_m=settings.grid_cell_m,
+        sensory_noise_m=settings.sensory_noise_m,
+        substeps=settings.substeps,
     )
     motion = MotionSettings(individuals_per_condition=settings.participants)
     logs = simulate_motion(
@@ -105,12 +109,12 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
     train = scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
 
     def objective(genes: np.ndarray) -> np.ndarray:
-        return replay_error(as_params(genes), train, BUCKETS)
+        return replay_error(as_params(genes), train, BUCKETS, substeps=settings.substeps)
 
     seed = fit_seed(settings.seed, "recovery_fit", k)
     optimum = minimise(
         objective,
-        box(BOUNDS, PARAMETERS),
+        box(settings.bounds, PARAMETERS),
         settings.optimiser,
         seed=seed,
         name=f"recovery set {k}",
@@ -121,7 +125,8 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
     true_vector = np.array([truth[p] for p in PARAMETERS])
 
     def scored(vector: np.ndarray) -> dict:
-        return accuracy_summary(replay(as_params(vector[None]), scenes)[0], scenes, index, split)
+        predictions = replay(as_params(vector[None]), scenes, settings.substeps)[0]
+        return accuracy_summary(predictions, scenes, index, split)
 
     return {
         "set": k,
@@ -134,7 +139,7 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
             "fitted": scored(optimum.best),
             "nearest_block": accuracy_summary(nearest_block(scenes), scenes, index, split),
         },
-        "profiles": error_profiles(true_vector, train),
+        "profiles": error_profiles(true_vector, train, settings),
         "evaluations": optimum.evaluations,
         "participants": {
             "train": int((np.array(list(split.values())) == "train").sum()),

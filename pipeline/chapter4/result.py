@@ -23,9 +23,13 @@ class FitResult:
     """A fitted model: its parameters, how it was fitted, and how well it scores.
 
     model: the fit's id (a policy model, or a negotiation layer's id); replicate and seed:
-    which of its seeded replicates this is, and the optimiser's seed; accuracy: per scorer
-    ("model" and baselines; for a layer "with", "without", "partner_with", ...) and set
-    (train, test, all), {"mean", "sd", "n"} as `pipeline.chapter4.fit.accuracy_summary`.
+    which of its seeded replicates this is, and the optimiser's seed; bounds: the search box
+    it was fitted in; trace: [evaluations, best training error] after each generation;
+    restarts: CMA-ES's runs; accuracy: per scorer ("model" and baselines; for a layer
+    "with", "without", "uncoupled", "nearest_block") and set (train, test, all), as
+    `pipeline.chapter4.fit.accuracy_summary` (mean, sd, n, by label kind, regime);
+    conflicts: a layer's predicted conflicts per scorer and set beside the logs'
+    (`pipeline.chapter4.conflicts.summary`).
     """
 
     model: str
@@ -38,6 +42,9 @@ class FitResult:
     train_error: float
     parameters: dict[str, float]
     split: dict[str, str]
+    bounds: dict[str, list[float]] | None = None
+    trace: list[list[float]] | None = None
+    restarts: list[dict] | None = None
     start: dict | None = None
     individual_model: str | None = None
     policy: dict[str, float] | None = None
@@ -45,6 +52,7 @@ class FitResult:
     accuracy: dict[str, dict] = field(default_factory=dict)
     uninstructed: dict | None = None
     per_dyad: dict[str, float] | None = None
+    conflicts: dict[str, dict] | None = None
 
     def parameter_arrays(self) -> dict[str, np.ndarray]:
         """The parameters as one-set arrays, as `dnf_core` takes them."""

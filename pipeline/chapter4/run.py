@@ -20,17 +20,16 @@ import pandas as pd
 from dnf_core.negotiation import (
     NEGOTIATION_PARAMETERS,
     layer_error,
-    layer_inputs,
-    policy_decisions,
     replay_layer,
+    without_coupling,
 )
 from dnf_core.policies import PARAMETERS, Scenes, replay, replay_error
+from pipeline.chapter4 import conflicts
 from pipeline.chapter4.fit import (
-    BOUNDS,
-    NEGOTIATION_BOUNDS,
     accuracy_summary,
     as_params,
     box,
+    dyad_interaction,
     most_frequent_block,
     nearest_block,
     negotiation_training,
@@ -51,7 +50,9 @@ BUCKETS = 4  # trials replayed in groups of similar length
 class Chapter4Settings:
     """The config values a fit uses (config `chapter4`, its chosen profile resolved).
 
-    start: the starting parameters per fit id (pinned, with provenance; None: none)."""
+    bounds: the search box per kind of fit ({"policy": {name: [low, high]}, "layer": ...});
+    start: this fit's pinned starting parameters, with their provenance (None: the search
+    box's centre or the optimiser's own start)."""
 
     seed: int
     profile: str
@@ -59,6 +60,7 @@ class Chapter4Settings:
     grid_cell_m: float
     train_share: float
     substeps: int
+    bounds: Mapping
     negotiation_training: Mapping | None = None
     start: Mapping | None = None
 
@@ -103,14 +105,14 @@ def _optimise(
     fit_id: str,
     replicate: int,
     objective,
-    bounds: dict,
+    bounds: Mapping,
     names: tuple[str, ...],
     checkpoint: Path,
     workers: int,
 ) -> tuple[Optimum, int]:
     settings = job.settings
     seed = fit_seed(settings.seed, fit_id, replicate)
-    start = (settings.start or {}).get(fit_id)
+    start = settings.start
     optimum = minimise(
         objective,
         box(bounds, names),
@@ -125,10 +127,10 @@ def _optimise(
     return optimum, seed
 
 
-def _start_record(job: FitJob, fit_id: str, objective, names) -> dict | None:
+def _start_record(job: FitJob, objective, names) -> dict | None:
     """A pinned start with its error replayed on this fit's training data beside the error
     it was recorded with: equal on the cohort it was fitted to, a check that it is that fit."""
-    start = (job.settings.start or {}).get(fit_id)
+    start = job.settings.start
     if start is None:
         return None
     vector = np.array([[start["parameters"][p] for p in names]])
@@ -136,7 +138,7 @@ def _start_record(job: FitJob, fit_id: str, objective, names) -> dict | None:
 
 
 def _result(
-    fit_id: str, replicate: int, seed: int, job: FitJob, optimum: Optimum, names
+    fit_id: str, replicate: int, seed: int, job: FitJob, optimum: Optimum, names, bounds
 ) -> FitResult:
     return FitResult(
         model=fit_id,
@@ -149,6 +151,9 @@ def _result(
         train_error=optimum.score,
         parameters=dict(zip(names, map(float, optimum.best), strict=True)),
         split=job.split,
+        bounds={k: [float(v) for v in bounds[k]] for k in names},
+        trace=optimum.trace,
+        restarts=optimum.runs or None,
     )
 
 
@@ -166,15 +171,16 @@ def fit_individual(
     condition = INDIVIDUAL_MODELS[model]
     job = prepare(settings, fit_input, logs, condition, model == "colour_distance", False)
     train = job.scenes.subset(job.rows("train"))
+    bounds = settings.bounds["policy"]
 
     def objective(genes: np.ndarray) -> np.ndarray:
         return replay_error(as_params(genes), train, BUCKETS, substeps=settings.substeps)
 
     optimum, seed = _optimise(
-        job, model, replicate, objective, BOUNDS, PARAMETERS, checkpoint, workers
+        job, model, replicate, objective, bounds, PARAMETERS, checkpoint, workers
     )
-    result = _result(model, replicate, seed, job, optimum, PARAMETERS)
-    result.start = _start_record(job, model, objective, PARAMETERS)
+    result = _result(model, replicate, seed, job, optimum, PARAMETERS, bounds)
+    result.start = _start_record(job, objective, PARAMETERS)
     predictions = replay(result.parameter_arrays(), job.scenes, settings.substeps)[0]
     frequent = np.full_like(predictions, most_frequent_block(train))
     result.accuracy = {
@@ -189,7 +195,9 @@ def fit_individual(
     return result, replay_frame(predictions, job)
 
 
-def _training_rows(job: FitJob, logs: Path, styles: str) -> tuple[np.ndarray, list[dict] | None]:
+def _training_rows(
+    job: FitJob, interaction: pd.DataFrame, styles: str
+) -> tuple[np.ndarray, list[dict] | None]:
     """Rows the layer trains on: Section 4.6's trials by dyad style (the mix, or only
     serial trials with the same total), or every trial of the training dyads."""
     per_style = job.settings.negotiation_training
@@ -198,7 +206,7 @@ def _training_rows(job: FitJob, logs: Path, styles: str) -> tuple[np.ndarray, li
     chosen = negotiation_training(
         job.index,
         job.split,
-        logs,
+        interaction,
         dataclasses.replace(job.settings, negotiation_training=per_style),
     )
     if chosen is None:
@@ -216,49 +224,56 @@ def fit_negotiation_layer(
     checkpoint: Path,
     workers: int,
 ) -> tuple[FitResult, pd.DataFrame]:
-    """A negotiation layer on top of its individual model, whose parameters stay as fitted:
-    the layer's seven parameters are fitted on the dyadic training trials. Beside it the
-    individual model alone ("without") and the nearest-block baseline, and how well each
-    agent's partner field predicts the partner's next block."""
+    """A negotiation layer on top of its individual model, whose lateral kernel stays as
+    fitted: the layer's nine parameters are fitted on the dyadic training trials. Beside
+    it the individual models alone ("without"), the layer's fields with the coupling off
+    ("uncoupled": what the coupling adds is the difference), the nearest-block baseline,
+    and the conflicts each predicts beside the logs' own."""
     spec = NEGOTIATION_LAYERS[layer_id]
     if individual.model != spec.model:
         raise ValueError(f"layer {layer_id} rides on {spec.model}, not {individual.model}")
     job = prepare(settings, fit_input, logs, spec.condition, spec.condition != "distance", True)
     policy = individual.parameter_arrays()
-    rows, trained_on = _training_rows(job, Path(logs), spec.styles)
-    train = layer_inputs(policy, job.scenes.subset(rows), settings.substeps)
+    interaction = dyad_interaction(job.index, Path(logs))
+    rows, trained_on = _training_rows(job, interaction, spec.styles)
+    train = job.scenes.subset(rows)
+    bounds = settings.bounds["layer"]
 
     def objective(genes: np.ndarray) -> np.ndarray:
-        return layer_error(as_params(genes, NEGOTIATION_PARAMETERS), train, BUCKETS)
+        layer = as_params(genes, NEGOTIATION_PARAMETERS)
+        return layer_error(policy, layer, train, BUCKETS, substeps=settings.substeps)
 
     fit_id = f"negotiation_{layer_id}"
     optimum, seed = _optimise(
-        job,
-        fit_id,
-        replicate,
-        objective,
-        NEGOTIATION_BOUNDS,
-        NEGOTIATION_PARAMETERS,
-        checkpoint,
-        workers,
+        job, fit_id, replicate, objective, bounds, NEGOTIATION_PARAMETERS, checkpoint, workers
     )
-    result = _result(fit_id, replicate, seed, job, optimum, NEGOTIATION_PARAMETERS)
-    result.start = _start_record(job, fit_id, objective, NEGOTIATION_PARAMETERS)
+    result = _result(fit_id, replicate, seed, job, optimum, NEGOTIATION_PARAMETERS, bounds)
+    result.start = _start_record(job, objective, NEGOTIATION_PARAMETERS)
     result.individual_model = individual.model
     result.policy = dict(individual.parameters)
     result.training_trials = trained_on
-    everything = layer_inputs(policy, job.scenes, settings.substeps)
-    own, partner = (p[0] for p in replay_layer(result.parameter_arrays(), everything))
-    alone, partner_alone = policy_decisions(everything)  # the policies under the layer
-    seen_by_partner = job.scenes.as_seen_by_partner()
-    result.accuracy = {
-        "with": job.score(own),
-        "without": job.score(alone),
-        "nearest_block": job.score(nearest_block(job.scenes)),
-        "partner_with": job.score(partner, seen_by_partner),
-        "partner_without": job.score(partner_alone, seen_by_partner),
+    layer = result.parameter_arrays()
+    scenes, substeps = job.scenes, settings.substeps
+    decisions = {
+        "with": replay_layer(policy, layer, scenes, substeps),
+        "uncoupled": replay_layer(policy, without_coupling(layer), scenes, substeps),
+        "without": (
+            replay(policy, scenes, substeps),
+            replay(policy, scenes.as_seen_by_partner(), substeps),
+        ),
     }
-    result.per_dyad = per_group_accuracy(own, job.scenes, job.index).round(6).to_dict()
+    result.accuracy = {name: job.score(own[0]) for name, (own, _) in decisions.items()}
+    result.accuracy["nearest_block"] = job.score(nearest_block(scenes))
+    result.conflicts = {
+        name: conflicts.summary(
+            conflicts.per_trial(own[0], partner[0], scenes.valid, job.index.frame),
+            interaction,
+            job.split,
+        )
+        for name, (own, partner) in decisions.items()
+    }
+    own = decisions["with"][0][0]
+    result.per_dyad = per_group_accuracy(own, scenes, job.index).round(6).to_dict()
     return result, replay_frame(own, job)
 
 

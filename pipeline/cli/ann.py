@@ -16,7 +16,7 @@ from pipeline.io import write_text
 def _settings(args: argparse.Namespace) -> Chapter4Settings:
     """What `prepare` reads to give the DNF's scenes and split; the GA's fields are unused."""
     return Chapter4Settings(
-        seed=args.seed, profile="ann", optimiser={}, substeps=1, **args.settings
+        seed=args.seed, profile="ann", optimiser={}, substeps=1, bounds={}, **args.settings
     )
 
 

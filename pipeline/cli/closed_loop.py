@@ -26,13 +26,15 @@ from pipeline.synthetic.sessions import HumanSettings, SessionSettings, simulate
 from pipeline.synthetic.wizard import WizardSettings
 
 
-def session_settings(section: dict, grid_cell_m: float) -> SessionSettings:
-    """SessionSettings from the config's closed_loop section (and the fits' grid)."""
+def session_settings(section: dict, grid_cell_m: float, substeps: int = 1) -> SessionSettings:
+    """SessionSettings from the config's closed_loop section (and the fits' grid and field
+    steps per sample)."""
     robot = dict(section["robot"])
     robot["ready_xy"] = tuple(robot["ready_xy"])
     return SessionSettings(
         participants=section["participants"],
         grid_cell_m=grid_cell_m,
+        substeps=substeps,
         human=HumanSettings(**section["human"]),
         robot=RobotSettings(**robot),
         wizard=WizardSettings(**section["wizard"]),
@@ -41,7 +43,7 @@ def session_settings(section: dict, grid_cell_m: float) -> SessionSettings:
 
 
 def _simulate(args: argparse.Namespace) -> None:
-    settings = session_settings(args.settings, args.grid_cell_m)
+    settings = session_settings(args.settings, args.grid_cell_m, args.substeps)
     policy, layer = FitResult.read(args.policy_fit), FitResult.read(args.layer_fit)
     if layer.policy != policy.parameters:
         raise ValueError(f"{args.layer_fit} rides on another policy than {args.policy_fit}")
@@ -97,6 +99,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("simulate-sessions", help="closed-loop HRC sessions, the model as the robot")
     p.add_argument("--settings", type=json_value, required=True, help="JSON: config closed_loop")
     p.add_argument("--grid-cell-m", type=float, required=True, help="the fits' field cell (m)")
+    p.add_argument(
+        "--substeps", type=int, default=1, help="field steps per step, as the fits' (chapter4)"
+    )
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--policy-fit", required=True, help="the integrator's fit JSON")
     p.add_argument("--layer-fit", required=True, help="the negotiation layer's fit JSON")

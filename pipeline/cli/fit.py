@@ -8,6 +8,7 @@ from pathlib import Path
 
 import yaml
 
+from pipeline.chapter4.colour import score_colour_policy
 from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.run import Chapter4Settings, fit_individual, fit_negotiation_layer
 from pipeline.chapter4.start import pinned
@@ -17,9 +18,9 @@ from pipeline.io import write_text
 from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 
 
-def _settings(args: argparse.Namespace, fit_id: str) -> Chapter4Settings:
-    start = None if args.start is None else {fit_id: args.start}
-    return Chapter4Settings(seed=args.seed, start=start, **args.settings)
+def _settings(args: argparse.Namespace) -> Chapter4Settings:
+    """The fit's settings: the config's chapter4 section and this fit's pinned start."""
+    return Chapter4Settings(seed=args.seed, start=args.start, **args.settings)
 
 
 def _write(args: argparse.Namespace, result: FitResult, replay) -> None:
@@ -29,7 +30,7 @@ def _write(args: argparse.Namespace, result: FitResult, replay) -> None:
 
 def _policy(args: argparse.Namespace) -> None:
     result, replay = fit_individual(
-        _settings(args, args.model),
+        _settings(args),
         args.model,
         args.replicate,
         Path(args.fit_input),
@@ -42,7 +43,7 @@ def _policy(args: argparse.Namespace) -> None:
 
 def _negotiation(args: argparse.Namespace) -> None:
     result, replay = fit_negotiation_layer(
-        _settings(args, args.layer),
+        _settings(args),
         args.layer,
         args.replicate,
         FitResult.read(args.individual_fit),
@@ -51,6 +52,11 @@ def _negotiation(args: argparse.Namespace) -> None:
         Path(args.checkpoint),
         args.workers,
     )
+    _write(args, result, replay)
+
+
+def _colour(args: argparse.Namespace) -> None:
+    result, replay = score_colour_policy(_settings(args), Path(args.fit_input), Path(args.logs))
     _write(args, result, replay)
 
 
@@ -78,7 +84,8 @@ def _common(p: argparse.ArgumentParser) -> None:
         type=json_value,
         required=True,
         help="JSON: profile, optimiser (the profile's settings), grid_cell_m, train_share, "
-        "substeps, negotiation_training (the config's chapter4 section, profile resolved)",
+        "substeps, bounds, negotiation_training (the config's chapter4 section, profile "
+        "resolved)",
     )
     p.add_argument(
         "--start",
@@ -99,6 +106,16 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--config", required=True, help="the config files they were made with")
     p.add_argument("--out", required=True, help="output YAML (config/chapter4_start.yaml)")
     p.set_defaults(func=_pin)
+
+    p = sub.add_parser("score-colour", help="score the Colour policy alone (Tables 4.1, 4.5)")
+    p.add_argument("--fit-input", required=True, help="results/motion/individual/fit_input.parquet")
+    p.add_argument("--logs", required=True, help="the individual log directory (blocks, picks)")
+    p.add_argument("--seed", type=int, required=True, help="the run's seed (the split)")
+    p.add_argument("--settings", type=json_value, required=True, help="JSON, as for fit-policy")
+    p.add_argument("--start", type=json_value, help=argparse.SUPPRESS)
+    p.add_argument("--out", required=True, help="output JSON (a fit result, profile 'fixed')")
+    p.add_argument("--replay", required=True, help="output per-sample predictions (Parquet)")
+    p.set_defaults(func=_colour)
 
     p = sub.add_parser("fit-policy", help="fit one policy model (Table 4.1)")
     p.add_argument("--model", required=True, choices=list(INDIVIDUAL_MODELS))

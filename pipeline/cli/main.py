@@ -20,6 +20,7 @@ COMMANDS = {
     "measures": "measure",
     "motion-fit-input": "motion_inputs",
     "fit-policy": "fit",
+    "score-colour": "fit",
     "fit-negotiation": "fit",
     "pin-start": "fit",
     "recover": "recovery",

@@ -144,8 +144,9 @@ def table_4_5(
         _budget_note(runs, search),
         "DNF: the individual policy models of Table 4.1 (Distance; Colour and Distance) and, for "
         "dyads, the system with the negotiation layer of Table 4.3, mean over the fits' seeded "
-        "replicates. No DNF is fitted to the individual Colour condition (the Colour policy "
-        "replays the demonstrated colour order, Section 4.5.2; the thesis reports 100 % for it). "
+        "replicates. The individual Colour condition's DNF is the Colour policy alone (Section "
+        "4.5.2, fixed parameters, no fit): right when the block grasped next has the colour it "
+        "selects, and after the last grasp when it selects none; the thesis reports 100 % for it. "
         "Nearest block: the on-table block nearest the wrist, on the same samples as the networks. "
         "Bold: the highest of the three models in the row, not a claim of significance.",
     )

@@ -18,12 +18,12 @@ from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
 
 from dnf_core.elements import MixtureKernel  # noqa: E402
-from dnf_core.negotiation import layer_inputs, record_layer, replay_layer  # noqa: E402
+from dnf_core.negotiation import record_layer, replay_layer  # noqa: E402
 from dnf_core.policies import Scenes, record_activation, replay  # noqa: E402
 from pipeline.chapter4.moments import (  # noqa: E402
+    conflict_moment,
     first_test_rows,
     individual_moments,
-    joint_moment,
 )
 from pipeline.chapter4.result import FitResult  # noqa: E402
 from pipeline.chapter4.run import FitJob  # noqa: E402
@@ -114,6 +114,10 @@ def _torso(wrist_xy: np.ndarray, side: float) -> np.ndarray:
     return np.array([np.clip(wrist_xy[0], -0.3, 0.3) * 0.5, side * (TABLE_SIZE_M[1] / 2 + 0.08)])
 
 
+def _label(block: int) -> str:
+    return {0: "none", -1: "undecided"}.get(int(block), f"block {int(block)}")
+
+
 def snapshots(
     record,
     scenes: Scenes,
@@ -142,16 +146,19 @@ def snapshots(
             ax,
             wrist,
             _torso(wrist, side),
-            f"sample {sample}: predicted block {predicted or 'none'}",
+            f"sample {sample}: predicted {_label(predicted)}",
         )
     fig.colorbar(image, ax=axes[0].tolist(), shrink=0.8, label="activation u (0 = threshold)")
     return fig
 
 
-def animate_trial(params, scenes: Scenes, trial: int, predictions: np.ndarray, path, fps: int = 6):
+def animate_trial(
+    params, scenes: Scenes, trial: int, predictions: np.ndarray, path, substeps: int, fps: int = 6
+):
     """A GIF of the field over one trial, one frame per sample (6.7 Hz after downsampling)."""
     n = int(scenes.valid[trial].sum())
-    frames = record_activation(params, scenes.subset(np.array([trial])), list(range(n)))[:, 0]
+    one = scenes.subset(np.array([trial]))
+    frames = record_activation(params, one, list(range(n)), substeps)[:, 0]
     blocks = _to_table(scenes, scenes.blocks)
     wrists = _to_table(scenes, scenes.wrist)
     fig, ax = plt.subplots(figsize=(6.0, 4.8), layout="constrained")
@@ -164,7 +171,7 @@ def animate_trial(params, scenes: Scenes, trial: int, predictions: np.ndarray, p
             ax,
             wrists[trial, k],
             _torso(wrists[trial, k], -1.0),
-            f"sample {k}: predicted {int(predictions[trial, k]) or 'none'}, next {label}",
+            f"sample {k}: predicted {_label(predictions[trial, k])}, next {label}",
         )
 
     movie = animation.FuncAnimation(fig, draw, frames=n, interval=1000 / fps)
@@ -179,8 +186,9 @@ def model_figures(
     """Figs 4.3-4.5 from held-out trials, each with the words that say which trial and
     moment it shows (the registry caption goes before them), and the trial animation
     written to gif_path."""
+    substeps = individual.settings.substeps
     params = distance.parameter_arrays()
-    predictions = replay(params, individual.scenes)[0]
+    predictions = replay(params, individual.scenes, substeps)[0]
     rows = first_test_rows(individual.index.frame, individual.split)
     row, first, second = individual_moments(individual.scenes, rows)
     group, trial = individual.index.frame.iloc[row][["group", "trial"]]
@@ -188,7 +196,7 @@ def model_figures(
     out = {
         figure_id: (
             snapshots(
-                lambda samples: record_activation(params, individual.scenes, samples),
+                lambda samples: record_activation(params, individual.scenes, samples, substeps),
                 individual.scenes,
                 [(row, sample, -1.0)],
                 predictions,
@@ -200,18 +208,51 @@ def model_figures(
             ("fig_4_4", second, "approaching the second block after placing the first"),
         )
     }
-    animate_trial(params, individual.scenes, row, predictions, gif_path)
-
-    pair, sample = joint_moment(dyadic.scenes, first_test_rows(dyadic.index.frame, dyadic.split))
-    rows = pair["row"].to_numpy()
-    scenes = dyadic.scenes.subset(rows)
-    inputs = layer_inputs(negotiation.policy_arrays(), scenes)
-    layer = negotiation.parameter_arrays()
-    own, _ = replay_layer(layer, inputs)
-    panels = [(k, sample, -1.0 if a == "p1" else 1.0) for k, a in enumerate(pair["agent"])]
-    group, trial = pair.iloc[0][["group", "trial"]]
-    out["fig_4_5"] = (
-        snapshots(lambda samples: record_layer(layer, inputs, samples), scenes, panels, own[0]),
-        f"Dyad {group}, character {trial}, at the moment both wrists move fastest together.",
-    )
+    animate_trial(params, individual.scenes, row, predictions, gif_path, substeps)
+    out["fig_4_5"] = _figure_4_5(dyadic, negotiation)
     return out
+
+
+def _figure_4_5(dyadic: FitJob, negotiation: FitResult) -> tuple[plt.Figure, str]:
+    """Both partners' own fields under the layer at Fig 4.5's moment (`conflict_moment`): the
+    row's agent on the left, the partner (the row's simulation of the partner, which is the
+    partner's own field) on the right, each with the block the layer predicts for it."""
+    substeps = dyadic.settings.substeps
+    moment = conflict_moment(dyadic.scenes, dyadic.index.frame, dyadic.split)
+    if moment is None:
+        raise ValueError("no test dyad approaches one block together: Fig 4.5 has no moment")
+    row, sample, block, taker = moment
+    one = dyadic.scenes.subset(np.array([row]))
+    policy, layer = negotiation.policy_arrays(), negotiation.parameter_arrays()
+    frames = record_layer(policy, layer, one, [sample], substeps)
+    own, partner = (p[0, 0] for p in replay_layer(policy, layer, one, substeps))
+    alone = (
+        replay(policy, one, substeps)[0, 0],
+        replay(policy, one.as_seen_by_partner(), substeps)[0, 0],
+    )
+    # the two fields as two rows of one batch: the agent's view and the partner's
+    pair = Scenes(
+        one.shape,
+        np.repeat(one.blocks, 2, axis=0),
+        np.repeat(one.present, 2, axis=0),
+        np.concatenate([one.wrist, one.partner_wrist]),
+        np.repeat(one.valid, 2, axis=0),
+        np.concatenate([one.labels, one.partner_labels]),
+    )
+    stacked = np.stack([frames["own"][:, 0], frames["partner"][:, 0]], axis=1)
+    agents = dyadic.index.frame.iloc[row]
+    side = -1.0 if agents["agent"] == "p1" else 1.0
+    fig = snapshots(
+        lambda _samples: stacked, pair, [(0, sample, side), (1, sample, -side)],
+        np.stack([own, partner]),
+    )  # fmt: skip
+    faster = agents["agent"] if taker == "own" else ("p2" if agents["agent"] == "p1" else "p1")
+    detail = (
+        f"Dyad {agents['group']}, character {agents['trial']} (a test dyad), sample {sample}: "
+        f"both wrists approach block {block} and {faster} takes it (the first test dyad with "
+        "such a moment: both wrists nearer the block over two samples, the one nearest "
+        f"together). With the layer: {agents['agent']} {_label(own[sample])}, the partner "
+        f"{_label(partner[sample])}; without it: {_label(alone[0][sample])} and "
+        f"{_label(alone[1][sample])}."
+    )
+    return fig, detail

@@ -57,7 +57,7 @@ rule ann_tables:
     input:
         runs=ANN_RUNS,
         search="results/chapter4/ann/mlp_search.json",
-        fits=fits_of(INDIVIDUAL_MODELS),
+        fits=fits_of(INDIVIDUAL_MODELS) + ["results/chapter4/colour/fit.json"],
         layers=fits_of([f"negotiation_{k}" for k in NEGOTIATION_LAYERS]),
         reported=config["reported"],
     output:

@@ -66,9 +66,32 @@ rule fit_negotiation:
         " --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
+rule score_colour:
+    input:
+        fit_input="results/motion/individual/fit_input.parquet",
+        logs=motion_logs("individual"),
+    output:
+        fit="results/chapter4/colour/fit.json",
+        replay="results/chapter4/colour/replay.parquet",
+    params:
+        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        seed=SEED,
+        settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        inputs=MOTION_DIGEST,
+        code=code("fit"),
+    conda:
+        ENV
+    log:
+        "logs/score_colour.log",
+    shell:
+        "python -m pipeline score-colour --fit-input {input.fit_input} --logs {params.logs}"
+        " --seed {params.seed} --settings {params.settings:q}"
+        " --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
 rule chapter4_tables:
     input:
-        fits=fits_of(INDIVIDUAL_MODELS),
+        fits=fits_of(INDIVIDUAL_MODELS) + ["results/chapter4/colour/fit.json"],
         layers=fits_of([f"negotiation_{k}" for k in NEGOTIATION_LAYERS]),
         dyadic=motion_logs("dyadic"),
         reported=config["reported"],

@@ -20,6 +20,7 @@ rule closed_loop_sessions:
         seed=SEED,
         settings=json.dumps(config["closed_loop"], sort_keys=True),
         grid=config["chapter4"]["grid_cell_m"],
+        substeps=config["chapter4"]["substeps"],
         code=code("closed_loop"),
     conda:
         ENV
@@ -27,6 +28,7 @@ rule closed_loop_sessions:
         "logs/closed_loop_sessions.log",
     shell:
         "python -m pipeline simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
+        " --substeps {params.substeps}"
         " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer}"
         " --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 

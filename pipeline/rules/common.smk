@@ -143,6 +143,7 @@ CHAPTER4_SETTINGS = {
     "grid_cell_m": _CHAPTER4["grid_cell_m"],
     "train_share": _CHAPTER4["train_share"],
     "substeps": _CHAPTER4["substeps"],
+    "bounds": _CHAPTER4["bounds"],
     "negotiation_training": _CHAPTER4["negotiation_training"],
 }
 REPLICATES = list(range(1, _CHAPTER4["replicates"] + 1))
@@ -158,10 +159,12 @@ _RECOVERY = _CHAPTER4["recovery"]
 RECOVERY_SETS = list(range(1, _RECOVERY["sets"] + 1))
 RECOVERY_SETTINGS = {
     **{k: v for k, v in _RECOVERY.items() if k != "profile"},
-    "optimiser": _RECOVERY["profile"],
+    "optimiser": _CHAPTER4["profiles"][_RECOVERY["profile"]],
     "grid_cell_m": _CHAPTER4["grid_cell_m"],
     "train_share": _CHAPTER4["train_share"],
     "downsample": config["motion"]["downsample"],
+    "substeps": _CHAPTER4["substeps"],
+    "bounds": _CHAPTER4["bounds"]["policy"],
 }
 
 # Section 4.10's networks (config ann, its profile resolved to `budget`), on the DNF's split.

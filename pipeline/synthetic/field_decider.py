@@ -31,6 +31,7 @@ class FieldDeciderSettings:
     step_s: float = 0.15
     sensory_noise_m: float = 0.01
     max_wait_s: float = 2.0
+    substeps: int = 1  # field steps per step_s, as the fits' (config chapter4.substeps)
 
 
 class FieldDecider:
@@ -46,7 +47,9 @@ class FieldDecider:
     def start_trial(self, blocks_xy: np.ndarray) -> None:
         """A new trial with blocks at blocks_xy (7, 2) metres; the field starts at rest."""
         cells = self.grid.cells(blocks_xy[:, 0], blocks_xy[:, 1])[None]
-        self.field = OnlinePolicy(self.params, self.grid.shape, cells)
+        self.field = OnlinePolicy(
+            self.params, self.grid.shape, cells, substeps=self.settings.substeps
+        )
         self.blocks_xy = blocks_xy
         self.t = 0.0
         self.gone: dict[int, float] = {}

@@ -76,6 +76,7 @@ class SessionSettings:
     participants: int = 40
     step_s: float = 0.15  # the architecture's sample period: the fitting input's rate
     grid_cell_m: float = 0.03
+    substeps: int = 1  # field steps per step, as the fits' (config chapter4.substeps)
     max_character_s: float = 400.0
     human: HumanSettings = HumanSettings()
     robot: RobotSettings = RobotSettings()
@@ -340,6 +341,7 @@ def simulate_sessions(
         np.stack([grid.cells(w.scene.xy[:, 0], w.scene.xy[:, 1]) for w in starts]),
         COLOUR_INDEX,
         demonstrate(list(range(len(COLOUR_ORDER))), len(COLOUR_ORDER)),
+        substeps=settings.substeps,
     )
     samples, frames = [], {"t": [], "fields": [], "blocks": [], "hand": [], "robot": []}
     frames["participant"] = record

@@ -77,8 +77,7 @@ def test_the_thesis_overlay_over_the_default_selects_the_thesis_budget_from_the_
     section = merged["chapter4"]
     assert section["profiles"][section["profile"]]["population"] == 200
     assert section["start"] is None  # fitted from the search box, as the thesis did
-    assert section["recovery"]["profile"]["population"] == 200
-    assert section["recovery"]["profile"]["optimizer"] == "ga"  # kept from the default
+    assert section["recovery"]["profile"] == "thesis"  # the recovery fits with the same GA
 
 
 def test_an_undefined_ga_profile_is_named(good):

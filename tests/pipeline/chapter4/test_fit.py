@@ -163,12 +163,19 @@ def test_trial_rows_take_both_agents_of_a_chosen_trial():
     assert sorted(frame.iloc[rows]["agent"]) == ["p1", "p2"]
 
 
+def _cell(mean: float, sd: float | None) -> dict:
+    """An accuracy_summary entry: the same accuracy on every kind of sample."""
+    one = {"mean": mean, "sd": sd, "n": 5}
+    regime = {"none": 0.2, "one": 0.75, "several": 0.05}
+    return one | {"block": one, "no_block": one, "regime": regime}
+
+
 def _fit(model_acc: dict[str, tuple[float, float]], other: float = 50.0) -> dict:
     """A fit result whose DNF model scored model_acc[part] = (mean, sd)."""
     acc = {
-        "model": {p: {"mean": m, "sd": s, "n": 5} for p, (m, s) in model_acc.items()},
-        "nearest_block": {p: {"mean": other, "sd": 1.0, "n": 5} for p in model_acc},
-        "most_frequent_block": {p: {"mean": other, "sd": None, "n": 5} for p in model_acc},
+        "model": {p: _cell(m, s) for p, (m, s) in model_acc.items()},
+        "nearest_block": {p: _cell(other, 1.0) for p in model_acc},
+        "most_frequent_block": {p: _cell(other, None) for p in model_acc},
     }
     return FitResult(
         model="m",

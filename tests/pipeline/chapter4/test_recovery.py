@@ -3,31 +3,25 @@
 import numpy as np
 
 from dnf_core.policies import PARAMETERS
-from pipeline.chapter4.fit import BOUNDS
+from pipeline import config as pipeline_config
 from pipeline.chapter4.recovery import RecoverySettings, generating_set
 from pipeline.synthetic.field_decider import FieldDecider, FieldDeciderSettings
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
+from tests.conftest import ROOT
 
-REFERENCE = {
-    "tau": 8,
-    "h": -3,
-    "c_e": 25,
-    "s_e": 3,
-    "c_i": 20,
-    "s_i": 8,
-    "beta": 3,
-    "c_gi": -0.1,
-    "s_w": 4,
-}
-SELECTIVE = {
+BOUNDS = pipeline_config.load(ROOT / "config" / "config.yaml")["chapter4"]["bounds"]["policy"]
+REFERENCE = pipeline_config.load(ROOT / "config" / "config.yaml")["chapter4"]["recovery"][
+    "reference"
+]
+SELECTIVE = {  # holds one block above threshold with three steps a sample
     "tau": 3,
-    "h": -4,
-    "c_e": 15,
-    "s_e": 2,
-    "c_i": 5,
-    "s_i": 6,
-    "beta": 4,
-    "c_gi": -0.05,
+    "h": -2.7,
+    "c_e": 7.4,
+    "s_e": 1.25,
+    "c_i": 12,
+    "s_i": 13,
+    "beta": 8,
+    "c_gi": -2,
     "s_w": 3,
 }
 
@@ -35,7 +29,8 @@ SELECTIVE = {
 def settings(**changes):
     base = dict(
         seed=1, sets=3, participants=4, sensory_noise_m=0.01, spread=0.3, reference=REFERENCE,
-        optimiser={}, grid_cell_m=0.03, train_share=0.667, downsample=15,
+        optimiser={}, grid_cell_m=0.03, train_share=0.667, downsample=15, substeps=3,
+        bounds=BOUNDS,
     )  # fmt: skip
     return RecoverySettings(**(base | changes))
 
@@ -55,7 +50,7 @@ BLOCKS_XY = np.array([[-0.25, -0.18], [-0.25, -0.12], [-0.25, -0.06], [-0.25, 0.
 
 
 def test_a_person_goes_for_the_block_their_field_selects():
-    person = FieldDecider(FieldDeciderSettings(SELECTIVE), np.random.default_rng(0))
+    person = FieldDecider(FieldDeciderSettings(SELECTIVE, substeps=3), np.random.default_rng(0))
     person.start_trial(BLOCKS_XY)
     over_block_6 = lambda t: BLOCKS_XY[5] + np.array([0.02, 0.0])  # noqa: E731
     block, t = person.choose(1.5, list(range(1, 8)), over_block_6)

@@ -1,31 +1,29 @@
-"""The pinned starting parameters (config chapter4.start) are the fits they say they are:
-replayed on the default cohort's training data, each gives its recorded training error."""
+"""A pinned start (config chapter4.start) reaches every fit through the command line: the fit
+records it with its error replayed on the training data, and a GA of one individual and no
+generations (the start itself) returns it as the fit, with that error."""
 
-from pathlib import Path
+import json
 
 import numpy as np
 import pytest
-import yaml
 
-from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, layer_inputs
-from dnf_core.policies import PARAMETERS, replay_error
+from dnf_core.negotiation import as_policy
 from pipeline import config as pipeline_config
-from pipeline.chapter4.fit import as_params
-from pipeline.chapter4.run import Chapter4Settings, _training_rows, prepare
+from pipeline.chapter4.result import FitResult
+from pipeline.cli.main import main
 from pipeline.ingest.motion import TABLES, write_parquet
 from pipeline.measures.motion import fit_input
-from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.synthetic.motion import motion_settings, simulate_motion
 from tests.conftest import ROOT
 
-CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml")
-START = CONFIG["chapter4"]["start"]
-pytestmark = pytest.mark.skipif(START is None, reason="the default config pins no start")
+CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml", ROOT / "config" / "test.yaml")
+POLICY = {"tau": 7.0, "h": -2.7, "c_e": 7.4, "s_e": 1.25, "c_i": 12.0, "s_i": 13.0,
+          "beta": 8.0, "c_gi": -2.0, "s_w": 10.0}  # fmt: skip
 
 
 @pytest.fixture(scope="module")
 def cohort(tmp_path_factory):
-    """The default config's motion cohort and fitting input, written as the pipeline does."""
+    """The test config's small motion cohort and fitting input, written as the pipeline does."""
     root = tmp_path_factory.mktemp("cohort")
     settings = motion_settings(CONFIG["synthetic"]["motion"])
     for experiment in ("individual", "dyadic"):
@@ -37,56 +35,55 @@ def cohort(tmp_path_factory):
     return root
 
 
-def _settings() -> Chapter4Settings:
+def _arguments(cohort, experiment: str, pinned: dict, out) -> list[str]:
     section = CONFIG["chapter4"]
-    return Chapter4Settings(
-        seed=CONFIG["seed"],
-        profile=section["profile"],
-        optimiser=section["profiles"][section["profile"]],
-        grid_cell_m=section["grid_cell_m"],
-        train_share=section["train_share"],
-        substeps=section["substeps"],
-        negotiation_training=section["negotiation_training"],
+    settings = {
+        "profile": "pinned",
+        "optimiser": {"optimizer": "ga", "population": 1, "max_generations": 0,
+                      "stall_generations": 1},
+        "grid_cell_m": section["grid_cell_m"],
+        "train_share": section["train_share"],
+        "substeps": section["substeps"],
+        "bounds": section["bounds"],
+        "negotiation_training": section["negotiation_training"],
+    }  # fmt: skip
+    start = {"source": "a test's start", "note": "pinned by hand", "parameters": pinned}
+    return [
+        "--fit-input", str(cohort / f"{experiment}_fit_input.parquet"),
+        "--logs", str(cohort / experiment),
+        "--replicate", "1",
+        "--seed", str(CONFIG["seed"]),
+        "--settings", json.dumps(settings),
+        "--start", json.dumps(start),
+        "--workers", "1",
+        "--checkpoint", str(out / "checkpoint.pkl"),
+        "--out", str(out / "fit.json"),
+        "--replay", str(out / "replay.parquet"),
+    ]  # fmt: skip
+
+
+def _started(fit: FitResult, pinned: dict) -> None:
+    assert fit.start is not None and fit.start["parameters"] == pinned
+    assert fit.start["replayed_train_error"] == pytest.approx(fit.train_error)
+    np.testing.assert_allclose([fit.parameters[k] for k in pinned], list(pinned.values()))
+
+
+def test_the_command_line_delivers_a_pinned_start_to_a_policy_fit(cohort, tmp_path):
+    args = _arguments(cohort, "individual", POLICY, tmp_path)
+    assert main(["fit-policy", "--model", "distance", *args]) == 0
+    _started(FitResult.read(tmp_path / "fit.json"), POLICY)
+
+
+@pytest.mark.parametrize("layer", ["distance", "colour_distance_serial"])
+def test_the_command_line_delivers_a_pinned_start_to_every_layer_fit(cohort, tmp_path, layer):
+    policy = tmp_path / "policy"
+    model = "distance" if layer == "distance" else "colour_distance"
+    assert (
+        main(["fit-policy", "--model", model, *_arguments(cohort, "individual", POLICY, policy)])
+        == 0
     )
-
-
-def _pins() -> dict:
-    return yaml.safe_load((ROOT / START).read_text())
-
-
-def test_the_pins_say_where_they_come_from():
-    provenance = _pins()["provenance"]
-    assert {"command", "commit", "config"} <= set(provenance)
-    assert "thesis_profile.yaml" in provenance["config"]
-    assert len(provenance["commit"]) == 40
-
-
-def test_each_pinned_policy_replays_its_recorded_training_error(cohort):
-    pins = _pins()["fits"]
-    for model, condition in INDIVIDUAL_MODELS.items():
-        job = prepare(
-            _settings(), cohort / "individual_fit_input.parquet", cohort / "individual",
-            condition, model == "colour_distance", False,
-        )  # fmt: skip
-        train = job.scenes.subset(job.rows("train"))
-        genes = np.array([[pins[model]["parameters"][p] for p in PARAMETERS]])
-        assert replay_error(as_params(genes), train, 4)[0] == pytest.approx(
-            pins[model]["train_error"], abs=1e-12
-        ), model
-
-
-def test_each_pinned_layer_replays_its_recorded_training_error(cohort):
-    pins = _pins()["fits"]
-    for layer_id, spec in NEGOTIATION_LAYERS.items():
-        job = prepare(
-            _settings(), cohort / "dyadic_fit_input.parquet", cohort / "dyadic",
-            spec.condition, spec.condition != "distance", True,
-        )  # fmt: skip
-        rows, _ = _training_rows(job, Path(cohort / "dyadic"), spec.styles)
-        policy = {k: np.array([v]) for k, v in pins[spec.model]["parameters"].items()}
-        train = layer_inputs(policy, job.scenes.subset(rows), job.settings.substeps)
-        pin = pins[f"negotiation_{layer_id}"]
-        genes = np.array([[pin["parameters"][p] for p in NEGOTIATION_PARAMETERS]])
-        assert layer_error(as_params(genes, NEGOTIATION_PARAMETERS), train, 4)[0] == pytest.approx(
-            pin["train_error"], abs=1e-12
-        ), layer_id
+    pinned = {k: float(v[0]) for k, v in as_policy(POLICY).items()} | {"c_i": 5.0, "s_i": 2.0}
+    args = _arguments(cohort, "dyadic", pinned, tmp_path)
+    command = ["fit-negotiation", "--layer", layer, "--individual-fit", str(policy / "fit.json")]
+    assert main([*command, *args]) == 0
+    _started(FitResult.read(tmp_path / "fit.json"), pinned)

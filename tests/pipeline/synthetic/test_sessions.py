@@ -17,9 +17,10 @@ from pipeline.synthetic.sessions import (
 from pipeline.synthetic.wizard import WizardSettings, wizard_decision
 from pipeline.task_geometry import initial_layout
 
-# A selective integrator and a layer that inhibits where the partner's field peaks.
+# A selective integrator and a layer (its fields the policy's) that inhibits where the
+# partner's field peaks.
 POLICY = dict(tau=3, h=-4, c_e=15, s_e=2, c_i=5, s_i=6, beta=4, c_gi=-0.05, s_w=6)
-LAYER = dict(tau=2, beta=4, c_e=0, s_e=1, c_i=30, s_i=1.5, c_gi=0.0)
+LAYER = dict(tau=3, h=-4, beta=4, s_w=6, c_e=0, s_e=1, c_i=30, s_i=1.5, c_gi=0.0)
 
 
 def participant(condition="negotiation") -> Participant:
