@@ -43,7 +43,7 @@ chapter4:
   profile: quick
   profiles:
     quick: {optimizer: cmaes, evaluations: 500, population: 10, sigma0: 0.3, stall_generations: 20}
-    thorough: {optimizer: cmaes, evaluations: 3000, population: 10, sigma0: 0.3, stall_generations: 20}
+    thorough: {optimizer: cmaes, evaluations: 2000, population: 10, sigma0: 0.3, stall_generations: 20}
     thesis: {optimizer: ga, population: 200, max_generations: 1000, stall_generations: 50}
   replicates: 2                        # seeded fits of every model, for the spread over seeds
   threads: 1                           # threads a fit scores its population on (2 for long fits)

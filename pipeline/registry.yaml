@@ -562,6 +562,11 @@ figures:
     chapter: "4"
     rule: chapter4_figures
     caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer."
+  - id: fig_conflicts
+    chapter: "4"
+    rule: chapter4_tables
+    label: "Conflicts on the dyadic replays"
+    caption: "Conflicts the models predict per trial on the test dyads, per dyadic condition (Section 4.5.4: the layer exists to prevent them): without the layer, the layer's fields with the coupling off, with the layer (mean over seeds, whiskers their range), beside the conflicts in the logs."
   - id: fig_recovery
     chapter: "4"
     rule: recovery_exhibits

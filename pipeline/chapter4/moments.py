@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from dnf_core.policies import Scenes
+from pipeline.measures.dyads import HEADING_DEG
 
 
 def approach_samples(labels: np.ndarray, valid: np.ndarray, lead: int = 2) -> list[int]:
@@ -36,13 +37,14 @@ def individual_moments(scenes: Scenes, rows: pd.DataFrame) -> tuple[int, int, in
     return row, first, second
 
 
-APPROACH_CELLS = 0.5  # how much nearer a wrist must come to a block over two samples
+MOVING_CELLS = 0.5  # how far a wrist must move over two samples to be approaching
 
 
 def conflict_moment(scenes: Scenes, index_frame: pd.DataFrame, split: dict[str, str]):
     """Fig 4.5's moment, by a stated rule: in the test dyads' trials (first agent's rows), a
-    sample at which both wrists have come nearer the same block on the table over the last
-    two samples (by at least APPROACH_CELLS each) and that block is the one exactly one of
+    sample at which both wrists head for the same block on the table (over the last two
+    samples each moved at least MOVING_CELLS, within HEADING_DEG of the direction to it: the
+    logs' conflict rule, `pipeline.measures.dyads`) and that block is the one exactly one of
     them grasps next (the faster, who takes it); of those, the one where the two wrists are
     nearest the block together (smallest summed distance). The first test dyad by name with
     such a sample is taken. Returns (row, sample, block, taker) with taker "own" (the row's
@@ -61,9 +63,15 @@ def conflict_moment(scenes: Scenes, index_frame: pd.DataFrame, split: dict[str, 
     return None
 
 
-def _nearer(distance: np.ndarray) -> np.ndarray:
-    """(S, K) whether the wrist came nearer each block over the last two samples."""
-    return np.pad(distance[:-2] - distance[2:], ((2, 0), (0, 0))) >= APPROACH_CELLS
+def _heading(wrist: np.ndarray, blocks: np.ndarray) -> np.ndarray:
+    """(S, K) whether the wrist (S, 2) heads for each block (K, 2) over the last two samples."""
+    moved = wrist - np.concatenate([wrist[:1], wrist[:1], wrist[:-2]])
+    to_block = blocks[None] - wrist[:, None]
+    cosine = (moved[:, None] * to_block).sum(-1) / (
+        np.linalg.norm(moved, axis=-1)[:, None] * np.linalg.norm(to_block, axis=-1) + 1e-12
+    )
+    fast = np.linalg.norm(moved, axis=-1)[:, None] >= MOVING_CELLS
+    return fast & (cosine > np.cos(np.radians(HEADING_DEG)))
 
 
 def _approaches(scenes: Scenes, row: int):
@@ -76,9 +84,11 @@ def _approaches(scenes: Scenes, row: int):
     block = np.arange(scenes.blocks.shape[1])[None, :] + 1
     own_takes = scenes.labels[row, :n, None] == block
     partner_takes = scenes.partner_labels[row, :n, None] == block
-    candidate = (
-        _nearer(own) & _nearer(partner) & scenes.present[row, :n] & (own_takes ^ partner_takes)
+    blocks = scenes.blocks[row]
+    heading = _heading(scenes.wrist[row, :n], blocks) & _heading(
+        scenes.partner_wrist[row, :n], blocks
     )
+    candidate = heading & scenes.present[row, :n] & (own_takes ^ partner_takes)
     if not candidate.any():
         return None
     summed = np.where(candidate, own + partner, np.inf)

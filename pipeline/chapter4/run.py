@@ -19,6 +19,7 @@ import pandas as pd
 
 from dnf_core.negotiation import (
     NEGOTIATION_PARAMETERS,
+    as_policy,
     layer_error,
     replay_layer,
     without_coupling,
@@ -44,6 +45,7 @@ from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.task_geometry import Grid
 
 BUCKETS = 4  # trials replayed in groups of similar length
+LAYER_BUCKETS = 1  # a layer's few training trials in one batch (105 against 127 ms with 4)
 
 
 @dataclass(frozen=True)
@@ -109,10 +111,13 @@ def _optimise(
     names: tuple[str, ...],
     checkpoint: Path,
     workers: int,
+    natural_start: Mapping | None = None,
 ) -> tuple[Optimum, int]:
+    """Minimise from the pinned start if there is one, else from natural_start (a layer's:
+    its individual models) or the optimiser's own (the box's centre, a random population)."""
     settings = job.settings
     seed = fit_seed(settings.seed, fit_id, replicate)
-    start = settings.start
+    start = settings.start or (None if natural_start is None else {"parameters": natural_start})
     optimum = minimise(
         objective,
         box(bounds, names),
@@ -241,12 +246,15 @@ def fit_negotiation_layer(
 
     def objective(genes: np.ndarray) -> np.ndarray:
         layer = as_params(genes, NEGOTIATION_PARAMETERS)
-        return layer_error(policy, layer, train, BUCKETS, substeps=settings.substeps)
+        return layer_error(policy, layer, train, LAYER_BUCKETS, substeps=settings.substeps)
 
     fit_id = f"negotiation_{layer_id}"
+    # the search begins at the individual models themselves: the policy's fields, no coupling
+    natural = {k: float(v[0]) for k, v in as_policy(policy).items()}
     optimum, seed = _optimise(
-        job, fit_id, replicate, objective, bounds, NEGOTIATION_PARAMETERS, checkpoint, workers
-    )
+        job, fit_id, replicate, objective, bounds, NEGOTIATION_PARAMETERS, checkpoint, workers,
+        natural,
+    )  # fmt: skip
     result = _result(fit_id, replicate, seed, job, optimum, NEGOTIATION_PARAMETERS, bounds)
     result.start = _start_record(job, objective, NEGOTIATION_PARAMETERS)
     result.individual_model = individual.model

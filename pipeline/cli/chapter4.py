@@ -15,8 +15,8 @@ from pipeline.chapter4.result import FitResult, read_fits
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
 from pipeline.exhibits.ann import ann_tables
-from pipeline.exhibits.chapter4 import chapter4_tables
-from pipeline.exhibits.chapter4_figures import kernel_shapes, model_figures
+from pipeline.exhibits.chapter4 import LAYER_LABELS, chapter4_tables
+from pipeline.exhibits.chapter4_figures import conflicts_figure, kernel_shapes, model_figures
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
 from pipeline.ingest.motion import read_validated_logs
@@ -42,11 +42,14 @@ def _tables(args: argparse.Namespace) -> None:
     participants = read_validated_logs(args.dyadic_logs)["participants"]
     reported = read_reported(args.reported)
     precision = registry.precision_by_id("chapter4_tables")
+    layers = _layers(args)
     _write(
-        chapter4_tables(read_fits(args.fits), _layers(args), participants, reported, precision),
+        chapter4_tables(read_fits(args.fits), layers, participants, reported, precision),
         reported,
         args,
     )
+    figure = conflicts_figure(layers, LAYER_LABELS)
+    save_figure(figure, "fig_conflicts", args.data_label, Path(args.figures_dir) / "fig_conflicts")
 
 
 def _ann_tables(args: argparse.Namespace) -> None:
@@ -93,6 +96,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--data-label", required=True, help="data source named in the captions")
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
+    p.add_argument("--figures-dir", required=True, help="output directory of fig_conflicts")
     p.set_defaults(func=_tables)
 
     p = sub.add_parser("ann-tables", help="Tables 4.4 and 4.5 from the network runs and the fits")

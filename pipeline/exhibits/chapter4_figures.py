@@ -249,10 +249,39 @@ def _figure_4_5(dyadic: FitJob, negotiation: FitResult) -> tuple[plt.Figure, str
     faster = agents["agent"] if taker == "own" else ("p2" if agents["agent"] == "p1" else "p1")
     detail = (
         f"Dyad {agents['group']}, character {agents['trial']} (a test dyad), sample {sample}: "
-        f"both wrists approach block {block} and {faster} takes it (the first test dyad with "
-        "such a moment: both wrists nearer the block over two samples, the one nearest "
-        f"together). With the layer: {agents['agent']} {_label(own[sample])}, the partner "
+        f"both wrists head for block {block} and {faster} takes it (the first test dyad with "
+        "such a moment, at the sample both are nearest it together). With the layer: {agents['agent']} {_label(own[sample])}, the partner "
         f"{_label(partner[sample])}; without it: {_label(alone[0][sample])} and "
         f"{_label(alone[1][sample])}."
     )
     return fig, detail
+
+
+CONFLICT_BARS = (
+    ("without", "without the layer (individual models)", "0.55"),
+    ("uncoupled", "the layer's fields, coupling off", "0.75"),
+    ("with", "with the negotiation layer", "tab:blue"),
+)
+
+
+def conflicts_figure(layers, labels: dict[str, str]) -> plt.Figure:
+    """Predicted conflicts per trial on the test dyads, per dyadic condition: without the
+    layer, its fields with the coupling off, with it; beside them the conflicts of the logs.
+    Bars: mean over the seeded replicates; whiskers: their range."""
+    ids = [k for k in labels if k in layers]
+    fig, ax = plt.subplots(figsize=(7.5, 3.8))
+    width = 0.2
+    x = np.arange(len(ids))
+    for j, (source, name, colour) in enumerate(CONFLICT_BARS):
+        values = np.array(
+            [[f.conflicts[source]["test"]["per_trial"] for f in layers[k]] for k in ids]
+        )
+        mean = values.mean(axis=1)
+        span = np.stack([mean - values.min(axis=1), values.max(axis=1) - mean])
+        ax.bar(x + (j - 1.5) * width, mean, width, yerr=span, capsize=3, color=colour, label=name)
+    logged = [layers[k][0].conflicts["with"]["test"]["logged_per_trial"] for k in ids]
+    ax.bar(x + 1.5 * width, logged, width, color="black", label="in the logs (both wrists)")
+    ax.set_xticks(x, [labels[k] for k in ids], fontsize=8)
+    ax.set_ylabel("conflicts per trial (test dyads)")
+    ax.legend(fontsize=7, frameon=False)
+    return fig

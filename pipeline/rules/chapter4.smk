@@ -109,7 +109,7 @@ rule chapter4_tables:
     shell:
         "python -m pipeline chapter4-tables --fits {input.fits} --layers {input.layers}"
         " --dyadic-logs {params.dyadic} --reported {input.reported}"
-        " --data-label {params.label:q} --tables-dir reports/tables"
+        " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
