@@ -47,6 +47,27 @@ tables:
     caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants; the conflicts each predicts per trial beside the logs' own."
     # the accuracies as Table 4.1's; conflicts per trial are this project's rows: two decimals
     options: {precision: {accuracy: .2f, sd: .2f, seed_sd: .2f, gain: +.2f, conflicts: .2f}}
+  - id: table_4_1_reference
+    chapter: "4"
+    rule: reference_tables
+    label: "Table 4.1, reference fits"
+    reported: "none"
+    caption: "Table 4.1 from the reference fits the project ships (a thorough budget, three seeds): accuracy per participant, mean and SD (0-100%), beside two baselines on the same participants."
+    options: {precision: *accuracy_precision}
+  - id: table_4_2_reference
+    chapter: "4"
+    rule: reference_tables
+    label: "Table 4.2, reference fits"
+    reported: "none"
+    caption: "Table 4.2 from the reference fits the project ships: the DNF parameters of the individual models and the negotiation layers (widths in field cells, tau in steps)."
+    options: {precision: {parameter: .3f}}
+  - id: table_4_3_reference
+    chapter: "4"
+    rule: reference_tables
+    label: "Table 4.3, reference fits"
+    reported: "none"
+    caption: "Table 4.3 from the reference fits the project ships: the system with and without the negotiation layer in the conditions of the dyadic experiment, and the conflicts each predicts."
+    options: {precision: {accuracy: .2f, sd: .2f, seed_sd: .2f, gain: +.2f, conflicts: .2f}}
   - id: table_4_4
     chapter: "4"
     rule: ann_tables
@@ -567,6 +588,11 @@ figures:
     rule: chapter4_tables
     label: "Conflicts on the dyadic replays"
     caption: "Conflicts the models predict per trial on the test dyads, per dyadic condition (Section 4.5.4: the layer exists to prevent them): without the layer, the layer's fields with the coupling off, with the layer (mean over seeds, whiskers their range), beside the conflicts in the logs."
+  - id: fig_conflicts_reference
+    chapter: "4"
+    rule: reference_tables
+    label: "Conflicts on the dyadic replays, reference fits"
+    caption: "Conflicts the reference fits predict per trial on the test dyads, per dyadic condition: without the layer, the layer's fields with the coupling off, with the layer (mean over seeds, whiskers their range), beside the conflicts in the logs."
   - id: fig_recovery
     chapter: "4"
     rule: recovery_exhibits

@@ -5,17 +5,25 @@ animation."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
 import pandas as pd
 
 from pipeline import registry
+from pipeline.chapter4.reference import provenance_note, read_shipped
 from pipeline.chapter4.result import FitResult, read_fits
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
 from pipeline.exhibits.ann import ann_tables
-from pipeline.exhibits.chapter4 import LAYER_LABELS, chapter4_tables
+from pipeline.exhibits.chapter4 import (
+    LAYER_LABELS,
+    chapter4_tables,
+    table_4_1,
+    table_4_2,
+    table_4_3,
+)
 from pipeline.exhibits.chapter4_figures import conflicts_figure, kernel_shapes, model_figures
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
@@ -50,6 +58,31 @@ def _tables(args: argparse.Namespace) -> None:
     )
     figure = conflicts_figure(layers, LAYER_LABELS)
     save_figure(figure, "fig_conflicts", args.data_label, Path(args.figures_dir) / "fig_conflicts")
+
+
+def _reference_tables(args: argparse.Namespace) -> None:
+    """Tables 4.1-4.3 and the conflicts figure from the shipped reference fits, each noting
+    where they come from and whether this run's cohort is the one they were fitted to."""
+    provenance, shipped = read_shipped(Path(args.shipped))
+    fits = {k: v for k, v in shipped.items() if not k.startswith("negotiation_")}
+    layers = {k.removeprefix("negotiation_"): v for k, v in shipped.items() if k not in fits}
+    reported = read_reported(args.reported)
+    precision = registry.precision_by_id("reference_tables")
+    inputs = {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
+    note = provenance_note(provenance, inputs)
+    built = {
+        "table_4_1_reference": table_4_1(fits, reported, precision["table_4_1_reference"]),
+        "table_4_2_reference": table_4_2(fits, layers, precision["table_4_2_reference"]),
+        "table_4_3_reference": table_4_3(layers, reported, precision["table_4_3_reference"]),
+    }
+    for table_id, table in built.items():
+        table = dataclasses.replace(table, notes=(note, *table.notes))
+        write_table(table_id, table, args.data_label, Path(args.tables_dir) / table_id)
+    figure = conflicts_figure(layers, LAYER_LABELS)
+    save_figure(
+        figure, "fig_conflicts_reference", args.data_label,
+        Path(args.figures_dir) / "fig_conflicts_reference", note,
+    )  # fmt: skip
 
 
 def _ann_tables(args: argparse.Namespace) -> None:
@@ -98,6 +131,18 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
     p.add_argument("--figures-dir", required=True, help="output directory of fig_conflicts")
     p.set_defaults(func=_tables)
+
+    p = sub.add_parser(
+        "reference-tables", help="Tables 4.1-4.3 from the reference fits the project ships"
+    )
+    p.add_argument("--shipped", required=True, help="data/chapter4/reference_fits")
+    p.add_argument("--individual-fit-input", required=True, help="this run's, to compare")
+    p.add_argument("--dyadic-fit-input", required=True, help="this run's, to compare")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--data-label", required=True, help="data source named in the captions")
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--figures-dir", required=True)
+    p.set_defaults(func=_reference_tables)
 
     p = sub.add_parser("ann-tables", help="Tables 4.4 and 4.5 from the network runs and the fits")
     p.add_argument("--runs", nargs="+", required=True, help="fit-ann JSONs")

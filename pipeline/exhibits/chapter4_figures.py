@@ -250,7 +250,8 @@ def _figure_4_5(dyadic: FitJob, negotiation: FitResult) -> tuple[plt.Figure, str
     detail = (
         f"Dyad {agents['group']}, character {agents['trial']} (a test dyad), sample {sample}: "
         f"both wrists head for block {block} and {faster} takes it (the first test dyad with "
-        "such a moment, at the sample both are nearest it together). With the layer: {agents['agent']} {_label(own[sample])}, the partner "
+        "such a moment, at the sample both are nearest it together). With the layer: "
+        f"{agents['agent']} {_label(own[sample])}, the partner "
         f"{_label(partner[sample])}; without it: {_label(alone[0][sample])} and "
         f"{_label(alone[1][sample])}."
     )

@@ -113,6 +113,32 @@ rule chapter4_tables:
         " --comparisons-dir reports/comparison 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
+# Tables 4.1-4.3 from the reference fits the project ships (data/chapter4/reference_fits/,
+# a thorough budget the default run cannot afford), beside the run's own quick fits.
+rule reference_tables:
+    input:
+        shipped=REFERENCE_FITS,
+        individual_fit_input="results/motion/individual/fit_input.parquet",
+        dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
+        reported=config["reported"],
+    output:
+        outputs_of(registry.of_rule("reference_tables")),
+    params:
+        shipped=REFERENCE_FITS_DIR,
+        label=f"reference fits of the synthetic motion cohort (data/chapter4/reference_fits)",
+        code=code("chapter4"),
+    conda:
+        ENV
+    log:
+        "logs/reference_tables.log",
+    shell:
+        "python -m pipeline reference-tables --shipped {params.shipped}"
+        " --individual-fit-input {input.individual_fit_input}"
+        " --dyadic-fit-input {input.dyadic_fit_input} --reported {input.reported}"
+        " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
+        " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
 rule chapter4_figures:
     input:
         individual_fit_input="results/motion/individual/fit_input.parquet",

@@ -147,6 +147,11 @@ CHAPTER4_SETTINGS = {
     "negotiation_training": _CHAPTER4["negotiation_training"],
 }
 REPLICATES = list(range(1, _CHAPTER4["replicates"] + 1))
+# The reference fits the project ships (pipeline/chapter4/reference.py): their provenance
+# lists their files.
+REFERENCE_FITS_DIR = "data/chapter4/reference_fits"
+_SHIPPED = yaml.safe_load(Path(REFERENCE_FITS_DIR, "provenance.yaml").read_text())
+REFERENCE_FITS = [f"{REFERENCE_FITS_DIR}/{f}" for f in ["provenance.yaml", *_SHIPPED["fits"]]]
 START_FILE = _CHAPTER4["start"]
 STARTS = yaml.safe_load(Path(START_FILE).read_text())["fits"] if START_FILE else {}
 start_of = partial(helpers.start_argument, STARTS, START_FILE)

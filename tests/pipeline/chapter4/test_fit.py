@@ -242,3 +242,50 @@ def test_dyadic_scenes_see_the_partners_next_block_at_the_agents_samples():
     seen = scenes.as_seen_by_partner()
     np.testing.assert_array_equal(seen.labels, scenes.partner_labels)
     np.testing.assert_array_equal(seen.partner_wrist, scenes.wrist)
+
+
+def test_table_4_1_shows_each_kind_of_sample_and_the_fields_regime(root):
+    reported = read_reported(root / "data/reported/thesis_numbers.csv")
+    fit = _fit({"train": (70.0, 3.0), "test": (60.0, 4.0)})
+    fit.accuracy["model"]["test"]["block"] = {"mean": 55.0, "sd": 5.0, "n": 5}
+    fit.accuracy["model"]["test"]["regime"] = {"none": 0.1, "one": 0.85, "several": 0.05}
+    shown = table_4_1(
+        {"distance": [fit]}, reported, registry.precision_by_id("chapter4_tables")["table_4_1"]
+    ).display
+    test = shown[(shown["Set"] == "Test set") & (shown["Scored by"] == "DNF model")]
+    assert test.set_index("Samples")["Distance"].to_dict() == {
+        "all": "60.00%", "block next": "55.00%", "no block next": "60.00%"
+    }  # fmt: skip
+    regime = shown[(shown["Set"] == "Test set") & (shown["Scored by"] == "DNF field")]
+    assert regime["Distance"].tolist() == ["10.00 / 85.00 / 5.00"]
+
+
+def test_table_4_2_marks_a_value_on_a_bound_of_its_search_box():
+    from pipeline.exhibits.chapter4 import table_4_2
+
+    box = {p: [0.0, 10.0] for p in ("tau", "h", "c_e", "s_e", "c_i", "s_i", "beta", "c_gi", "s_w")}
+    fit = _fit({"train": (70.0, 3.0)})
+    fit.parameters = {p: 5.0 for p in box} | {"s_e": 10.0, "c_gi": 0.0}
+    fit.bounds = box
+    row = table_4_2({"distance": [fit]}, {}, {"parameter": ".3f"}).display.iloc[0]
+    assert row["s_e"] == "10.000 (b)" and row["c_gi"] == "0.000 (b)" and row["tau"] == "5.000"
+
+
+def test_table_4_3_puts_the_predicted_conflicts_beside_the_logs(root):
+    from pipeline.exhibits.chapter4 import table_4_3
+
+    reported = read_reported(root / "data/reported/thesis_numbers.csv")
+    acc = {"train": _cell(40.0, 3.0), "test": _cell(45.0, 3.0), "all": _cell(44.0, 3.0)}
+    layer = _fit({"train": (40.0, 3.0)})
+    layer.accuracy = {k: acc for k in ("with", "without", "uncoupled", "nearest_block")}
+    per = {"per_trial": 2.0, "sample_share": 0.2, "logged_per_trial": 0.25, "trials": 8}
+    layer.conflicts = {
+        "with": {"test": per},
+        "uncoupled": {"test": per | {"per_trial": 3.0}},
+        "without": {"test": per | {"per_trial": 5.0}},
+    }
+    precision = registry.precision_by_id("chapter4_tables")["table_4_3"]
+    shown = table_4_3({"colour": [layer]}, reported, precision).display.set_index("System")
+    assert shown.loc["Predicted conflicts per trial, with the layer", "Colour"] == "2.00"
+    assert shown.loc["Predicted conflicts per trial, without the layer", "Colour"] == "5.00"
+    assert shown.loc["Conflicts per trial in the logs", "Colour"] == "0.25"
