@@ -1,11 +1,11 @@
-"""Cost of scoring a GA population on the Chapter 4 replays, and of a thesis-profile generation.
+"""Cost of scoring a population on the Chapter 4 replays.
 
 On the synthetic individual Distance-condition training trials (10 participants x 8 characters,
 downsampled x15) of the main config: one population of random parameter sets scored
 (a) padded to the longest trial, one call (the baseline), (b) in length buckets, (c) in
-buckets on two threads as the fitter does. Then the negotiation layer (two fields riding on
-the recorded policy activations, coupled both ways) on the dyadic Distance trials it trains
-on (Section 4.6's style-balanced few). Needs
+buckets on two threads as the fitter does. Then the negotiation layer (the own and the
+partner field, coupled both ways) on the dyadic Distance trials it trains on (Section 4.6's
+style-balanced few). Needs
 `make reproduce` (or the fit_input targets) to have written results/motion/*/fit_input.parquet.
 
     .venv/bin/python -m benchmarks.bench_policy_fit [--population 200]
@@ -19,16 +19,15 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
-import yaml
 from threadpoolctl import threadpool_limits
 
-from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, layer_inputs, replay_layer
+from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error, replay_layer
 from dnf_core.policies import PARAMETERS, error_rate, replay, replay_error
+from pipeline import config as pipeline_config
 from pipeline.chapter4.fit import (
-    BOUNDS,
-    NEGOTIATION_BOUNDS,
     as_params,
     box,
+    dyad_interaction,
     negotiation_training,
     split_groups,
     trial_rows,
@@ -69,9 +68,14 @@ def training_scenes(
         grid_cell_m=section["grid_cell_m"],
         train_share=section["train_share"],
         substeps=section["substeps"],
+        bounds=section["bounds"],
         negotiation_training=section["negotiation_training"],
     )
-    chosen = negotiation_training(index, split, logs, settings) if negotiation else None
+    chosen = (
+        negotiation_training(index, split, dyad_interaction(index, logs), settings)
+        if negotiation
+        else None
+    )
     if chosen is not None:
         return scenes.subset(trial_rows(index, chosen))
     return scenes.subset(np.flatnonzero(index.frame["group"].map(split) == "train"))
@@ -103,36 +107,39 @@ def _compare(label: str, padded, bucketed, genes: np.ndarray, useful: int, field
 
 def bench_policy(config: dict, population: int) -> None:
     scenes = training_scenes("individual", config, False)
-    bounds = box(BOUNDS, PARAMETERS)
+    bounds = box(config["chapter4"]["bounds"]["policy"], PARAMETERS)
     genes = np.random.default_rng(0).uniform(bounds[:, 0], bounds[:, 1], (population, 9))
+    substeps = config["chapter4"]["substeps"]
     _compare(
-        f"individual, Distance policy: {scenes.n_trials} trials",
-        lambda g: error_rate(replay(as_params(g), scenes), scenes),
-        lambda g: replay_error(as_params(g), scenes, 4),
+        f"individual, Distance policy: {scenes.n_trials} trials, {substeps} steps a sample",
+        lambda g: error_rate(replay(as_params(g), scenes, substeps), scenes),
+        lambda g: replay_error(as_params(g), scenes, 4, substeps=substeps),
         genes,
-        int(scenes.valid.sum()) * population,
+        int(scenes.valid.sum()) * population * substeps,
         1,
     )
 
 
 def bench_layer(config: dict, population: int) -> None:
     scenes = training_scenes("dyadic", config, True)
-    bounds = box(BOUNDS, PARAMETERS)
+    bounds = box(config["chapter4"]["bounds"]["policy"], PARAMETERS)
     policy = as_params(np.random.default_rng(1).uniform(bounds[:, 0], bounds[:, 1], (1, 9)))
-    inputs = layer_inputs(policy, scenes)
-    layer = box(NEGOTIATION_BOUNDS, NEGOTIATION_PARAMETERS)
-    genes = np.random.default_rng(0).uniform(layer[:, 0], layer[:, 1], (population, 7))
+    layer = box(config["chapter4"]["bounds"]["layer"], NEGOTIATION_PARAMETERS)
+    genes = np.random.default_rng(0).uniform(layer[:, 0], layer[:, 1], (population, 9))
+    substeps = config["chapter4"]["substeps"]
 
     def padded(g):
-        own, _ = replay_layer(as_params(g, NEGOTIATION_PARAMETERS), inputs)
-        return ((own != inputs.labels[None]) & inputs.valid[None]).sum(axis=(1, 2))
+        own, _ = replay_layer(policy, as_params(g, NEGOTIATION_PARAMETERS), scenes, substeps)
+        return ((own != scenes.labels[None]) & scenes.valid[None]).sum(axis=(1, 2))
 
     _compare(
-        f"dyadic, negotiation layer: {scenes.n_trials} agent-trials",
+        f"dyadic, negotiation layer: {scenes.n_trials} agent-trials, two fields",
         padded,
-        lambda g: layer_error(as_params(g, NEGOTIATION_PARAMETERS), inputs, 4),
+        lambda g: layer_error(
+            policy, as_params(g, NEGOTIATION_PARAMETERS), scenes, 4, substeps=substeps
+        ),
         genes,
-        int(scenes.valid.sum()) * population,
+        int(scenes.valid.sum()) * population * substeps,
         2,
     )
 
@@ -141,7 +148,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--population", type=int, default=40)
     args = parser.parse_args()
-    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    config = pipeline_config.load(ROOT / "config/config.yaml")
     bench_policy(config, args.population)
     bench_layer(config, args.population)
 

@@ -85,7 +85,7 @@ chapter4:
   # (the reference, a selective field like the fitted ones, scaled by seeded log-normal
   # factors of log-SD `spread`, one set each), fitted from the search box with `profile`.
   recovery:
-    sets: 3
+    sets: 10
     participants: 6                    # Distance-condition individuals per set
     sensory_noise_m: 0.01              # SD of the wrist position a person's field senses
     spread: 0.3

@@ -90,9 +90,15 @@ tables:
   - id: table_recovery
     chapter: "4"
     rule: recovery_exhibits
-    label: "Parameter recovery"
+    label: "Parameter recovery: convergence"
     reported: "none"
-    caption: "Recovery of the Distance policy's parameters from people who decide with a DNF of known parameters: per generating set the true and recovered values, the fitted model's test accuracy beside the generating model's own (the ceiling), and which parameters the data pin down."
+    caption: "Recovery of the Distance policy from people who decide with a selective DNF of known parameters: per generating set, the training error of the generating and the fitted parameters (a fit above the generating set's own has not converged), and the test accuracy of both models beside the nearest-block baseline."
+  - id: table_recovery_parameters
+    chapter: "4"
+    rule: recovery_exhibits
+    label: "Parameter recovery: identifiability"
+    reported: "none"
+    caption: "Which of the Distance policy's parameters the data pin down, read from the converged recovery fits only: mean recovery error, the depth of each parameter's error profile, and the verdict."
   - id: table_5_1
     chapter: "5"
     builder: normality_effect
@@ -597,7 +603,7 @@ figures:
     chapter: "4"
     rule: recovery_exhibits
     label: "Parameter recovery"
-    caption: "Recovered against true parameters (each scaled to its search box), one point per generating set, and each set's test accuracy, the generating model beside the fitted one."
+    caption: "Recovered against true parameters (each scaled to its search box), one point per generating set (hollow: a fit that did not converge), and each set's test accuracy, the generating model beside the fitted one."
   - id: anim_trial_distance
     chapter: "4"
     rule: chapter4_figures

@@ -2,9 +2,7 @@
 scores.
 
 - split: a seeded random 2/3 of the participants (dyads) train, the rest test;
-- search boxes: BOUNDS for the nine field parameters of a policy model,
-  NEGOTIATION_BOUNDS for the negotiation layer's nine (its coupling's global term of
-  either sign);
+- search boxes: from the config (chapter4.bounds), as (D, 2) arrays;
 - the negotiation layer's training trials: Section 4.6's few, by dyad style;
 - scores: accuracy per participant (Eq 4.6-4.7), then mean and SD as Table 4.1's caption
   says; beside it two baselines on the same samples: the on-table block nearest the wrist,
@@ -23,31 +21,6 @@ from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, regime_shares
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.ingest.motion import read_validated_logs
 from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
-
-# Search box of each parameter (field cells for widths, steps for tau). The thesis does not
-# give its bounds; these keep a 27 x 40 field able to form one peak per block.
-BOUNDS = {
-    "tau": (1.0, 20.0),
-    "h": (-10.0, -0.5),
-    "c_e": (0.0, 40.0),
-    "s_e": (0.5, 6.0),
-    "c_i": (0.0, 40.0),
-    "s_i": (1.0, 15.0),
-    "beta": (0.5, 10.0),
-    "c_gi": (-1.0, 0.0),
-    "s_w": (0.5, 10.0),
-}
-# The negotiation layer: its fields' time scale (steps) and slope, and the coupling kernel
-# of Eq 4.2 between them, with a global term that may excite (c_gi > 0) or inhibit.
-NEGOTIATION_BOUNDS = {
-    "tau": (1.0, 20.0),
-    "beta": (0.5, 10.0),
-    "c_e": (0.0, 40.0),
-    "s_e": (0.5, 6.0),
-    "c_i": (0.0, 40.0),
-    "s_i": (1.0, 15.0),
-    "c_gi": (-0.5, 0.5),
-}
 
 
 def box(bounds: dict, names: Sequence[str]) -> np.ndarray:

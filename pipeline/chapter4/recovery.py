@@ -2,14 +2,16 @@
 
 Evidence that fitting works, independent of how closely the simulator resembles the
 thesis's participants: for each of several generating sets (the reference set of the
-config scaled by seeded log-normal factors, clipped to the search box), synthetic people
-decide with that field (`pipeline.synthetic.field_decider`: sensory noise on the wrist they
-sense, the simulator's motor noise), the same pipeline derives the fitting input and the
-same optimiser fits it from the search box. Reported per set: the true and the recovered
-parameters, the fitted model's accuracy beside the generating model's own accuracy on the
-same trials (the ceiling: a person decides at reach onset, the label is the next grasp),
-and, per parameter, how much the training error rises when that parameter alone moves
-away from its true value (a flat profile: the data cannot pin it down).
+config scaled by seeded log-normal factors, clipped to the search box, and drawn again
+until the field is selective on its own cohort: SELECTIVE_LIMIT), synthetic people decide
+with that field (`pipeline.synthetic.field_decider`: sensory noise on the wrist they sense,
+the simulator's motor noise), the same pipeline derives the fitting input and the same
+optimiser fits it from the search box. Recorded per set: the true and the recovered
+parameters and their training errors (a fit that ends above the generating set's own error
+has not converged: `pipeline.exhibits.recovery`), the fitted model's accuracy beside the
+generating model's own on the same trials (the ceiling: a person decides at reach onset, the
+label is the next grasp), and, per parameter, how much the training error rises when that
+parameter alone moves away from its true value (a flat profile: the data cannot pin it).
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dnf_core.policies import PARAMETERS, replay, replay_error
+from dnf_core.policies import PARAMETERS, regime_shares, replay, replay_error
 from pipeline.chapter4.fit import (
     accuracy_summary,
     as_params,
@@ -35,6 +37,8 @@ from pipeline.synthetic.field_decider import FieldDeciderSettings
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from pipeline.task_geometry import Grid
 
+SELECTIVE_LIMIT = 0.05  # a generating field holds several blocks above threshold at most here
+MAX_DRAWS = 20  # draws of a generating set before the selective regime is given up
 PROFILE_POINTS = 7  # values per parameter in its one-parameter error profile
 PROFILE_WIDTH = 0.25  # the profile spans the true value +- this share of the box
 BUCKETS = 4
@@ -58,9 +62,10 @@ class RecoverySettings:
     bounds: Mapping[str, Sequence[float]]
 
 
-def generating_set(settings: RecoverySettings, k: int) -> dict[str, float]:
-    """Generating set k (1-based): the reference times log-normal factors, in the box."""
-    rng = np.random.default_rng(fit_seed(settings.seed, "recovery_set", k))
+def generating_set(settings: RecoverySettings, k: int, draw: int = 0) -> dict[str, float]:
+    """Generating set k (1-based), its draw-th draw: the reference times log-normal factors,
+    inside the box."""
+    rng = np.random.default_rng([fit_seed(settings.seed, "recovery_set", k), draw])
     out = {}
     for name in PARAMETERS:
         low, high = settings.bounds[name]
@@ -88,9 +93,8 @@ def error_profiles(
     return out
 
 
-def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) -> dict:
-    """Simulate, fit and score generating set k; the record the recovery table reads."""
-    truth = generating_set(settings, k)
+def _cohort(settings: RecoverySettings, k: int, truth: Mapping[str, float]):
+    """Set k's people deciding with the field `truth`: their scenes and index."""
     decider = FieldDeciderSettings(
         truth,
         grid_cell_m=settings.grid_cell_m,
@@ -102,7 +106,26 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
         "individual", fit_seed(settings.seed, "recovery_cohort", k), motion, ("distance",), decider
     )
     samples = fit_input(logs["samples"], logs["picks"], settings.downsample)
-    scenes, index = build_scenes(samples, logs["blocks"], logs["picks"], Grid(settings.grid_cell_m))
+    return build_scenes(samples, logs["blocks"], logs["picks"], Grid(settings.grid_cell_m))
+
+
+def selective_set(settings: RecoverySettings, k: int):
+    """Generating set k drawn until its field is selective on its own cohort (several
+    blocks above threshold at no more than SELECTIVE_LIMIT of the samples): the set, its
+    scenes and index, the draws it took and its regime."""
+    for draw in range(MAX_DRAWS):
+        truth = generating_set(settings, k, draw)
+        scenes, index = _cohort(settings, k, truth)
+        params = {name: np.array([v]) for name, v in truth.items()}
+        regime = regime_shares(replay(params, scenes, settings.substeps)[0], scenes.valid)
+        if regime["several"] <= SELECTIVE_LIMIT:
+            return truth, scenes, index, draw + 1, regime
+    raise ValueError(f"recovery set {k}: no selective field in {MAX_DRAWS} draws")
+
+
+def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) -> dict:
+    """Simulate, fit and score generating set k; the record the recovery exhibits read."""
+    truth, scenes, index, draws, regime = selective_set(settings, k)
     split = split_groups(
         index.frame["group"].unique().tolist(), settings.seed, settings.train_share
     )
@@ -140,6 +163,9 @@ def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) 
             "nearest_block": accuracy_summary(nearest_block(scenes), scenes, index, split),
         },
         "profiles": error_profiles(true_vector, train, settings),
+        "bounds": {name: list(settings.bounds[name]) for name in PARAMETERS},
+        "draws": draws,
+        "regime": regime,
         "evaluations": optimum.evaluations,
         "participants": {
             "train": int((np.array(list(split.values())) == "train").sum()),

@@ -9,7 +9,7 @@ from pathlib import Path
 from pipeline.chapter4.recovery import RecoverySettings, recover
 from pipeline.cli.arguments import json_value
 from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.recovery import recovery_figure, recovery_table
+from pipeline.exhibits.recovery import parameter_table, recovery_figure, recovery_table
 from pipeline.exhibits.render import write_table
 from pipeline.io import write_text
 
@@ -24,8 +24,13 @@ def _exhibits(args: argparse.Namespace) -> None:
     records = [json.loads(Path(p).read_text()) for p in args.records]
     records.sort(key=lambda r: r["set"])
     label = f"{args.data_label} (people deciding with known DNF parameters)"
+    tables = Path(args.tables_dir)
+    write_table("table_recovery", recovery_table(records), label, tables / "table_recovery")
     write_table(
-        "table_recovery", recovery_table(records), label, Path(args.tables_dir) / "table_recovery"
+        "table_recovery_parameters",
+        parameter_table(records),
+        label,
+        tables / "table_recovery_parameters",
     )
     save_figure(
         recovery_figure(records), "fig_recovery", label, Path(args.figures_dir) / "fig_recovery"
@@ -41,7 +46,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         type=json_value,
         required=True,
         help="JSON: sets, participants, sensory_noise_m, spread, reference, optimiser, "
-        "grid_cell_m, train_share, downsample (config chapter4.recovery and the fit's)",
+        "grid_cell_m, train_share, downsample, substeps, bounds (config chapter4.recovery "
+        "and the fits')",
     )
     p.add_argument("--workers", type=int, default=2, help="threads scoring the population (2)")
     p.add_argument("--checkpoint", required=True, help="optimiser state after each generation")

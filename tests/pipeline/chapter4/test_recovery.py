@@ -76,3 +76,44 @@ def test_a_field_decided_cohort_differs_from_the_rule_cohort_but_keeps_its_desig
     assert len(field["picks"]) == len(rule["picks"])  # every character completed
     assert (per_trial.nunique() == per_trial.size()).all()  # each block picked once
     assert not rule["picks"]["block_id"].equals(field["picks"]["block_id"])
+
+
+def _record(k, true_error, fitted_error, recovered_shift=0.0, depth=0.05):
+    """A recovery record with every parameter's profile `depth` deep, recovered at the truth
+    plus recovered_shift of the box."""
+    box = {p: [0.0, 10.0] for p in PARAMETERS}
+    truth = {p: 5.0 for p in PARAMETERS}
+    acc = {"test": {"mean": 60.0}}
+    return {
+        "set": k,
+        "true": truth,
+        "recovered": {p: 5.0 + 10.0 * recovered_shift for p in PARAMETERS},
+        "train_error": {"true": true_error, "recovered": fitted_error},
+        "accuracy": {"generating": acc, "fitted": acc, "nearest_block": acc},
+        "profiles": {
+            p: {"values": [5.0, 4.0, 6.0], "error": [0.3, 0.3 + depth, 0.3]} for p in PARAMETERS
+        },  # fmt: skip
+        "bounds": box,
+        "draws": 1,
+        "regime": {"none": 0.2, "one": 0.78, "several": 0.02},
+        "evaluations": 500,
+        "participants": {"train": 4, "test": 2},
+    }
+
+
+def test_a_fit_above_the_generating_sets_own_error_is_called_unconverged():
+    from pipeline.exhibits.recovery import converged, parameter_table, recovery_table
+
+    good, planted = _record(1, 0.30, 0.295), _record(2, 0.30, 0.35, recovered_shift=0.4)
+    assert converged(good) and not converged(planted)
+    shown = recovery_table([good, planted]).display.set_index("Set")
+    assert shown.loc[1, "Converged"] == "yes" and shown.loc[2, "Converged"] == "no"
+    # the unconverged set's far-off values do not count against identifiability
+    verdicts = parameter_table([good, planted]).display.set_index("Parameter")["Verdict"]
+    assert (verdicts == "pinned down").all()
+    # read only from converged sets: a ridge (deep profile, values off) and a flat profile
+    ridge = _record(3, 0.30, 0.30, recovered_shift=0.5)
+    assert (parameter_table([good, ridge]).display["Verdict"] == "trades off").all()
+    flat = _record(4, 0.30, 0.30, depth=0.001)
+    assert (parameter_table([good, flat]).display["Verdict"] == "not pinned").all()
+    assert (parameter_table([planted]).display["Verdict"] == "cannot tell").all()
