@@ -4,8 +4,9 @@ All participants' sessions advance in one loop, their architectures' fields batc
 the trial axis; the baseline runs the same participants one after another. On `--subset`
 participants both ways (the same sessions: each participant keeps its plan and random
 stream, so the outputs are identical), then the full default run (2 experiments x
-`closed_loop.participants` x 2 sessions x 8 characters) batched. Needs the replicate-1 fits
-of the integrator and its negotiation layer (`make reproduce`).
+`closed_loop.participants` x 2 sessions x 8 characters) batched. One BLAS thread, as the
+pipeline runs (multi-threaded BLAS on these small products hides the batching's gain).
+Needs the replicate-1 fits of the integrator and its negotiation layer (`make reproduce`).
 
     .venv/bin/python -m benchmarks.bench_sessions [--subset 8]
 """
@@ -18,6 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 import yaml
+from threadpoolctl import threadpool_limits
 
 from pipeline.chapter4.result import FitResult
 from pipeline.cli.closed_loop import session_settings
@@ -30,6 +32,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--subset", type=int, default=8, help="participants timed both ways")
     args = parser.parse_args()
+    with threadpool_limits(1):
+        run_all(args.subset)
+
+
+def run_all(subset_size: int) -> None:
     config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     settings = session_settings(
         config["closed_loop"], config["chapter4"]["grid_cell_m"], config["chapter4"]["substeps"]
@@ -38,7 +45,8 @@ def main() -> None:
     layer = FitResult.read(ROOT / "results/chapter4/negotiation_colour_distance/r1/fit.json")
     seed = config["seed"]
     everyone = [p.participant for p in plans(settings, seed)]
-    subset = everyone[: args.subset // 2] + everyone[len(everyone) // 2 :][: args.subset // 2]
+    half = subset_size // 2
+    subset = everyone[:half] + everyone[len(everyone) // 2 :][:half]
 
     def run(only):
         start = time.perf_counter()

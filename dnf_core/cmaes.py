@@ -22,7 +22,6 @@ import pickle
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-import cma
 import numpy as np
 
 from dnf_core.genetic import Objective, score_population, stall_count
@@ -75,7 +74,11 @@ def _to_unit(values: np.ndarray, bounds: np.ndarray) -> np.ndarray:
     return (np.asarray(values, dtype=float) - bounds[:, 0]) / (bounds[:, 1] - bounds[:, 0])
 
 
-def _strategy(start: np.ndarray, run: int, settings: CMASettings) -> cma.CMAEvolutionStrategy:
+def _strategy(start: np.ndarray, run: int, settings: CMASettings):
+    """`cma`'s strategy for one run. Imported here: `import cma` loads matplotlib and
+    scipy.stats (1.6 s), which every step that merely imports this module would pay."""
+    import cma
+
     return cma.CMAEvolutionStrategy(
         np.clip(start, 0.0, 1.0).tolist(),
         settings.sigma0,
@@ -93,7 +96,7 @@ def _restart_point(settings: CMASettings, run: int, dims: int) -> np.ndarray:
     return np.random.default_rng([settings.seed, run]).random(dims)
 
 
-def _run_over(strategy: cma.CMAEvolutionStrategy, history: list[float], settings) -> bool:
+def _run_over(strategy, history: list[float], settings) -> bool:
     return bool(strategy.stop()) or (
         len(history) > 1 and stall_count(history, settings) >= settings.stall_generations
     )
