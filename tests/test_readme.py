@@ -19,3 +19,12 @@ def test_readme_lists_every_registry_exhibit():
     text = (ROOT / "README.md").read_text()
     listed = text.split("<!-- exhibits:start -->\n")[1].split("<!-- exhibits:end -->")[0]
     assert listed == registry.markdown_list()
+
+
+def test_every_relative_link_of_the_readme_and_docs_resolves():
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    for page in pages:
+        for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", page.read_text()):
+            if "://" in target:
+                continue
+            assert (page.parent / target).exists(), f"{page.name} links to missing {target}"
