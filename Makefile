@@ -37,7 +37,7 @@ dry-run: $(STAMP)  ## the jobs a run would do now, and why
 ci-run: $(STAMP)  ## a real run on the small test config (an overlay of config/config.yaml)
 	$(SNAKEMAKE) --configfile config/test.yaml
 
-# The second run is SIGKILLed in the middle of a GA fit and resumed by the same command.
+# The second run is SIGKILLed in the middle of a fit and resumed by the same command.
 check-reproducible: $(STAMP)  ## the test config twice from scratch (one killed and resumed): manifests must be identical
 	$(MAKE) --no-print-directory clean
 	$(SNAKEMAKE) --configfile config/test.yaml
@@ -75,7 +75,7 @@ bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA por
 bench-motion: $(STAMP)  ## time, memory and disk size of the full synthetic motion cohort
 	$(BIN)/python -m benchmarks.bench_motion_cohort
 
-bench-fits: $(STAMP)  ## scoring a population (policy, layer); the GA beside CMA-ES at equal evaluations
+bench-fits: $(STAMP)  ## scoring a population (policy, layer); the GA beside IPOP-CMA-ES at equal evaluations
 	$(BIN)/python -m benchmarks.bench_policy_fit
 	$(BIN)/python -m benchmarks.bench_optimisers
 
