@@ -60,9 +60,10 @@ def _sigmoid_tanh(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.n
 
 
 def _sigmoid_exp(u: np.ndarray, half_beta: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """1/(1+exp(-beta u)), in place."""
+    """1/(1+exp(-beta u)), in place (exp overflowing to inf gives the right 0)."""
     np.multiply(u, -2 * half_beta, out=out)
-    np.exp(out, out=out)
+    with np.errstate(over="ignore"):
+        np.exp(out, out=out)
     out += 1
     np.reciprocal(out, out=out)
     return out

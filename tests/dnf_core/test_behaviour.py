@@ -266,3 +266,16 @@ def test_a_link_can_carry_another_component():
     )
     (link,) = arch.inputs_of("v")
     assert (link.source, link.component) == ("u", "activation")
+
+
+def test_both_forms_of_the_sigmoid_are_the_logistic_function_to_float32_rounding():
+    """dnf_core picks the tanh or the exp form by the CPU (elements._fast_tanh): either must
+    give 1/(1+exp(-beta u)) to 1e-6, as float64 computes it."""
+    from dnf_core import elements
+
+    u = np.linspace(-30, 30, 20001).astype(np.float32)
+    half_beta = np.float32(1.7)
+    exact = 1 / (1 + np.exp(-2 * 1.7 * u.astype(np.float64)))
+    for form in (elements._sigmoid_tanh, elements._sigmoid_exp):
+        out = np.empty_like(u)
+        np.testing.assert_allclose(form(u, half_beta, out), exact, rtol=0, atol=1e-6)
