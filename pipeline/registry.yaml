@@ -580,15 +580,15 @@ figures:
   - id: fig_4_3
     chapter: "4"
     rule: chapter4_figures
-    caption: "Distance model's activation over the table top; outlined: the predicted block."
+    caption: "Distance model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_4
     chapter: "4"
     rule: chapter4_figures
-    caption: "Distance model's activation over the table top; outlined: the predicted block."
+    caption: "Distance model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_5
     chapter: "4"
     rule: chapter4_figures
-    caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer."
+    caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer, at a moment both approach the same block; outlined in white: the block the layer predicts for each; in gold: where each field is above threshold."
   - id: fig_conflicts
     chapter: "4"
     rule: chapter4_tables

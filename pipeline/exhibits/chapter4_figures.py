@@ -63,7 +63,8 @@ def kernel_shapes(size: int = 101) -> plt.Figure:
 def _table(
     ax: plt.Axes, scenes: Scenes, blocks_xy, row: int, sample: int, activation, prediction: int
 ):
-    """The activation image over the table and the blocks still on it (prediction outlined)."""
+    """The activation image over the table, the blocks still on it (prediction outlined) and
+    the outline of the supra-threshold region (gold): one peak, none, or several."""
     low, high = min(float(activation.min()), -1.0), max(float(activation.max()), 1.0)
     image = ax.imshow(
         activation,
@@ -87,6 +88,9 @@ def _table(
                 lw=2.0 if chosen else 0.6,
             )
         )
+    if activation.max() > 0:  # the supra-threshold region, above the blocks
+        ax.contour(activation, levels=[0.0], origin="lower", extent=EXTENT,
+                   colors="gold", linewidths=1.6, zorder=5)  # fmt: skip
     return image
 
 
