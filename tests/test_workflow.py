@@ -47,7 +47,8 @@ def job_counts(output: str) -> dict[str, int]:
 @pytest.fixture
 def workdir(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
-    shutil.copytree(ROOT / "data" / "reported", tmp_path / "data" / "reported")
+    for shipped in ("reported", "chapter4"):
+        shutil.copytree(ROOT / "data" / shipped, tmp_path / "data" / shipped)
     return tmp_path
 
 

@@ -150,7 +150,13 @@ REPLICATES = list(range(1, _CHAPTER4["replicates"] + 1))
 # The reference fits the project ships (pipeline/chapter4/reference.py): their provenance
 # lists their files.
 REFERENCE_FITS_DIR = "data/chapter4/reference_fits"
-_SHIPPED = yaml.safe_load(Path(REFERENCE_FITS_DIR, "provenance.yaml").read_text())
+_PROVENANCE = Path(REFERENCE_FITS_DIR, "provenance.yaml")
+if not _PROVENANCE.is_file():
+    sys.exit(
+        f"error: {_PROVENANCE} is missing: the shipped reference fits are part of the "
+        "project's data (run from a checkout's root, or copy data/chapter4 beside data/reported)"
+    )
+_SHIPPED = yaml.safe_load(_PROVENANCE.read_text())
 REFERENCE_FITS = [f"{REFERENCE_FITS_DIR}/{f}" for f in ["provenance.yaml", *_SHIPPED["fits"]]]
 START_FILE = _CHAPTER4["start"]
 STARTS = yaml.safe_load(Path(START_FILE).read_text())["fits"] if START_FILE else {}
