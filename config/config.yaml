@@ -82,14 +82,16 @@ chapter4:
       c_gi: [-1.0, 1.0]   # of either sign: the coupling "can either inhibit or excite"
       s_w: [0.5, 15.0]
   # Parameter recovery: synthetic people who decide with a Distance DNF of known parameters
-  # (the reference, a selective field like the fitted ones, scaled by seeded log-normal
-  # factors of log-SD `spread`, one set each), fitted from the search box with `profile`.
+  # (the reference scaled by seeded log-normal factors of log-SD `spread`, one set each, drawn
+  # again until the field is selective and decisive on its own cohort), fitted from the
+  # search box with `profile`. The reference is such a field, found by drawing around the
+  # fitted Distance model (which itself mostly holds none when people decide by it).
   recovery:
     sets: 10
-    participants: 6                    # Distance-condition individuals per set
+    participants: 5                    # Distance-condition individuals per set (3 train)
     sensory_noise_m: 0.01              # SD of the wrist position a person's field senses
-    spread: 0.3
-    reference: {tau: 7, h: -2.7, c_e: 7.4, s_e: 1.25, c_i: 12, s_i: 13, beta: 8, c_gi: -2, s_w: 10}
+    spread: 0.15
+    reference: {tau: 6.2, h: -2.4, c_e: 7.2, s_e: 0.9, c_i: 7.7, s_i: 10.5, beta: 5.6, c_gi: -2.8, s_w: 10.4}
     profile: quick                     # a key of chapter4.profiles
 
 # Section 4.10: the MLP and the LSTM network beside the DNF (Tables 4.4-4.5), on the DNF's

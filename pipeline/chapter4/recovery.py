@@ -1,17 +1,18 @@
 """Parameter recovery: fit data made by a Distance DNF of known parameters (Chapter 4).
 
-Evidence that fitting works, independent of how closely the simulator resembles the
-thesis's participants: for each of several generating sets (the reference set of the
-config scaled by seeded log-normal factors, clipped to the search box, and drawn again
-until the field is selective on its own cohort: SELECTIVE_LIMIT), synthetic people decide
-with that field (`pipeline.synthetic.field_decider`: sensory noise on the wrist they sense,
-the simulator's motor noise), the same pipeline derives the fitting input and the same
-optimiser fits it from the search box. Recorded per set: the true and the recovered
-parameters and their training errors (a fit that ends above the generating set's own error
-has not converged: `pipeline.exhibits.recovery`), the fitted model's accuracy beside the
-generating model's own on the same trials (the ceiling: a person decides at reach onset, the
-label is the next grasp), and, per parameter, how much the training error rises when that
-parameter alone moves away from its true value (a flat profile: the data cannot pin it).
+Evidence that fitting works, independent of how closely the simulator resembles the thesis's
+participants: for each of several generating sets (the reference set of the config scaled by
+seeded log-normal factors, clipped to the search box, and drawn again until the field is
+selective and decisive on its own cohort: SELECTIVE_LIMIT and DECISIVE_LIMIT), synthetic
+people decide with that field (`pipeline.synthetic.field_decider`: sensory noise on the
+wrist they sense, the simulator's motor noise), the same pipeline derives the fitting input
+and the same optimiser fits it from the search box. Recorded per set: the true and the
+recovered parameters and their training errors (a fit that ends above the generating set's
+own error has not converged: `pipeline.exhibits.recovery`), the fitted model's accuracy
+beside the generating model's own on the same trials (the ceiling: a person decides at reach
+onset, the label is the next grasp), and, per parameter, how much the training error rises
+when that parameter alone moves away from its true value (a flat profile: the data cannot
+pin it).
 """
 
 from __future__ import annotations
@@ -38,7 +39,8 @@ from pipeline.synthetic.motion import MotionSettings, simulate_motion
 from pipeline.task_geometry import Grid
 
 SELECTIVE_LIMIT = 0.05  # a generating field holds several blocks above threshold at most here
-MAX_DRAWS = 20  # draws of a generating set before the selective regime is given up
+DECISIVE_LIMIT = 0.5  # and one block at least here: else its people decide by the fallback
+MAX_DRAWS = 40  # draws of a generating set before the regime is given up
 PROFILE_POINTS = 7  # values per parameter in its one-parameter error profile
 PROFILE_WIDTH = 0.25  # the profile spans the true value +- this share of the box
 BUCKETS = 4
@@ -110,17 +112,19 @@ def _cohort(settings: RecoverySettings, k: int, truth: Mapping[str, float]):
 
 
 def selective_set(settings: RecoverySettings, k: int):
-    """Generating set k drawn until its field is selective on its own cohort (several
-    blocks above threshold at no more than SELECTIVE_LIMIT of the samples): the set, its
+    """Generating set k drawn until its field is selective and decisive on its own cohort
+    (several blocks above threshold at no more than SELECTIVE_LIMIT of the samples, one at
+    least at DECISIVE_LIMIT: a field that mostly holds none leaves its people to the
+    nearest-block fallback, and their data then say little about the field): the set, its
     scenes and index, the draws it took and its regime."""
     for draw in range(MAX_DRAWS):
         truth = generating_set(settings, k, draw)
         scenes, index = _cohort(settings, k, truth)
         params = {name: np.array([v]) for name, v in truth.items()}
         regime = regime_shares(replay(params, scenes, settings.substeps)[0], scenes.valid)
-        if regime["several"] <= SELECTIVE_LIMIT:
+        if regime["several"] <= SELECTIVE_LIMIT and regime["one"] >= DECISIVE_LIMIT:
             return truth, scenes, index, draw + 1, regime
-    raise ValueError(f"recovery set {k}: no selective field in {MAX_DRAWS} draws")
+    raise ValueError(f"recovery set {k}: no selective, decisive field in {MAX_DRAWS} draws")
 
 
 def recover(settings: RecoverySettings, k: int, checkpoint: Path, workers: int) -> dict:

@@ -4,11 +4,12 @@ Convergence before identifiability: a fit whose training error ends above the ge
 set's own error (by more than CONVERGED_TOLERANCE) has not found the optimum, and what it
 recovered says nothing about the data. Only converged sets are read for a parameter:
 "pinned down" when moving it alone by up to a quarter of its box from its true value raises
-the training error by at least PROFILE_DEPTH in every converged set (a deep profile) and
+the training error by at least PROFILE_DEPTH (a deep profile) and
 the converged fits recover it within RECOVERY_ERROR of its box on average; "trades off"
 when its profile is deep but the recovered values still miss (other parameters compensate:
-the error surface has a ridge); "not pinned" when its profile is flat in some converged set
-(the data say little about it); "cannot tell" when no set converged.
+the error surface has a ridge); "not pinned" when its profile is flat (the data say little
+about it); "cannot tell" when no set converged. A profile's depth is the median over the
+converged sets, so that one flat set does not decide for all.
 """
 
 from __future__ import annotations
@@ -48,10 +49,12 @@ def _relative_error(records: Sequence[dict], name: str) -> float:
 
 
 def _depth(records: Sequence[dict], name: str) -> float:
-    """The smallest, over the sets, rise of the error along the parameter's profile above
-    its value at the truth (the profile's first point)."""
+    """The median, over the sets, rise of the error along the parameter's profile above its
+    value at the truth (the profile's first point)."""
     return float(
-        min(max(r["profiles"][name]["error"]) - r["profiles"][name]["error"][0] for r in records)
+        np.median(
+            [max(r["profiles"][name]["error"]) - r["profiles"][name]["error"][0] for r in records]
+        )
     )
 
 
@@ -103,7 +106,9 @@ def recovery_table(records: Sequence[dict]) -> BuiltTable:
         "Converged: the fit's training error is at most the generating set's own plus "
         f"{CONVERGED_TOLERANCE:g}; a fit above it has not found the optimum. A generating set "
         "is drawn again until its field holds several blocks above threshold at no more than "
-        "5% of its cohort's samples (the selective regime of the fitted models).",
+        "5% of its cohort's samples and one at least at 50% (selective, as the fitted models, "
+        "and decisive: a field that mostly holds none leaves its people to the nearest-block "
+        "fallback).",
     )
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
@@ -127,7 +132,7 @@ def parameter_table(records: Sequence[dict]) -> BuiltTable:
         values += [(name, "relative_error", error), (name, "profile_depth", depth)]
     notes = (
         f"Read from the {len(usable)} of {len(records)} generating sets whose fit converged "
-        "(table_recovery). Profile depth: the smallest, over those sets, rise of the training "
+        "(table_recovery). Profile depth: the median, over those sets, rise of the training "
         "error when the parameter alone moves up to a quarter of its box from its true value, "
         "the others at their true values. Verdicts: "
         f"pinned down (depth >= {100 * PROFILE_DEPTH:g} points and mean error <= "

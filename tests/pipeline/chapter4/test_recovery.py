@@ -114,6 +114,9 @@ def test_a_fit_above_the_generating_sets_own_error_is_called_unconverged():
     # read only from converged sets: a ridge (deep profile, values off) and a flat profile
     ridge = _record(3, 0.30, 0.30, recovered_shift=0.5)
     assert (parameter_table([good, ridge]).display["Verdict"] == "trades off").all()
-    flat = _record(4, 0.30, 0.30, depth=0.001)
-    assert (parameter_table([good, flat]).display["Verdict"] == "not pinned").all()
+    flat, flat_too = _record(4, 0.30, 0.30, depth=0.001), _record(5, 0.30, 0.30, depth=0.001)
+    assert (parameter_table([good, flat, flat_too]).display["Verdict"] == "not pinned").all()
+    # the depth is the median over the converged sets: one flat set does not decide for all
+    deep_too = _record(6, 0.30, 0.30)
+    assert (parameter_table([good, deep_too, flat]).display["Verdict"] == "pinned down").all()
     assert (parameter_table([planted]).display["Verdict"] == "cannot tell").all()
