@@ -589,6 +589,21 @@ figures:
     chapter: "4"
     rule: chapter4_figures
     caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer, at a moment both approach the same block; outlined in white: the block the layer predicts for each; in gold: where each field is above threshold."
+  - id: fig_4_3_reference
+    chapter: "4"
+    rule: reference_figures
+    label: "Figure 4.3, reference fits"
+    caption: "Figure 4.3 from the reference Distance fit the project ships (replicate 1): the model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
+  - id: fig_4_4_reference
+    chapter: "4"
+    rule: reference_figures
+    label: "Figure 4.4, reference fits"
+    caption: "Figure 4.4 from the reference Distance fit the project ships (replicate 1): the model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
+  - id: fig_4_5_reference
+    chapter: "4"
+    rule: reference_figures
+    label: "Figure 4.5, reference fits"
+    caption: "Figure 4.5 from the reference Distance layer the project ships (replicate 1): own-field activation of participant 1 (left) and participant 2 (right) at a moment both approach the same block; outlined in white: the block the layer predicts for each; in gold: where each field is above threshold."
   - id: fig_conflicts
     chapter: "4"
     rule: chapter4_tables

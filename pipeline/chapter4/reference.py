@@ -60,7 +60,7 @@ def provenance_note(provenance: Mapping, fit_inputs: Mapping[str, Path]) -> str:
         "This run's fitting inputs are the ones they were fitted to."
         if same
         else "This run's fitting inputs are NOT the ones they were fitted to (another seed, "
-        "config or data): these tables describe that cohort, not this run's."
+        "config or data): the fits describe that cohort, not this run's."
     )
     return (
         f"Reference fits shipped in data/chapter4/reference_fits/: {provenance['profile']} "

@@ -95,9 +95,18 @@ def _ann_tables(args: argparse.Namespace) -> None:
 
 
 def _figures(args: argparse.Namespace) -> None:
+    """Figs 3.4, 4.3-4.5 and the animation from this run's fits; from the shipped reference
+    fits (--shipped), Figs 4.3-4.5 alone, named *_reference, their captions saying where the
+    fits come from."""
     settings = Chapter4Settings(seed=args.seed, **args.settings)
     out = Path(args.figures_dir)
-    save_figure(kernel_shapes(), "fig_3_4", None, out / "fig_3_4")
+    inputs = {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
+    suffix, note = "", ""
+    if args.shipped:
+        suffix = "_reference"
+        note = " " + provenance_note(read_shipped(Path(args.shipped))[0], inputs)
+    else:
+        save_figure(kernel_shapes(), "fig_3_4", None, out / "fig_3_4")
     individual = prepare(
         settings,
         Path(args.individual_fit_input),
@@ -114,10 +123,11 @@ def _figures(args: argparse.Namespace) -> None:
         FitResult.read(args.distance_fit),
         dyadic,
         FitResult.read(args.negotiation_fit),
-        out / "anim_trial_distance.gif",
+        None if args.shipped else out / "anim_trial_distance.gif",
     )
     for figure_id, (fig, detail) in figures.items():
-        save_figure(fig, figure_id, args.data_label, out / figure_id, detail)
+        figure_id += suffix
+        save_figure(fig, figure_id, args.data_label, out / figure_id, detail + note)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -169,4 +179,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         p.add_argument(f"--{name}", required=True, help=what)
     p.add_argument("--seed", type=int, required=True, help="the run's seed (the split)")
     p.add_argument("--settings", type=json_value, required=True, help="JSON, as for fit-policy")
+    p.add_argument(
+        "--shipped",
+        help="data/chapter4/reference_fits, when the two fits are shipped reference fits: "
+        "writes Figs 4.3-4.5 alone, as fig_4_3_reference etc.",
+    )
     p.set_defaults(func=_figures)

@@ -9,7 +9,6 @@ from pathlib import Path
 import yaml
 
 from pipeline.chapter4.colour import score_colour_policy
-from pipeline.chapter4.reference import ship
 from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.run import Chapter4Settings, fit_individual, fit_negotiation_layer
 from pipeline.chapter4.start import pinned
@@ -61,21 +60,6 @@ def _colour(args: argparse.Namespace) -> None:
     _write(args, result, replay)
 
 
-def _ship(args: argparse.Namespace) -> None:
-    about = {
-        "profile": args.profile,
-        "optimiser": args.optimiser,
-        "replicates": args.replicates,
-        "commit": args.commit,
-        "config": args.config,
-        "command": args.command,
-        "minutes": args.minutes,
-        "machine": args.machine,
-    }
-    inputs = {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
-    ship(args.fits, inputs, Path(args.out), about)
-
-
 def _pin(args: argparse.Namespace) -> None:
     fits = [FitResult.read(p) for p in args.fits]
     provenance = {"command": args.command, "commit": args.commit, "config": args.config}
@@ -122,24 +106,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--config", required=True, help="the config files they were made with")
     p.add_argument("--out", required=True, help="output YAML (config/chapter4_start.yaml)")
     p.set_defaults(func=_pin)
-
-    p = sub.add_parser("ship-fits", help="ship fit results as the reference fits, with provenance")
-    p.add_argument("--fits", nargs="+", required=True, help="fit JSONs (every replicate)")
-    p.add_argument("--individual-fit-input", required=True, help="the fitting input they used")
-    p.add_argument("--dyadic-fit-input", required=True, help="the fitting input they used")
-    for name, what in (
-        ("profile", "the profile they were fitted with"),
-        ("optimiser", "its settings, as words"),
-        ("commit", "the commit they were made with"),
-        ("config", "the config files they were made with"),
-        ("command", "the command that made them"),
-        ("machine", "the CPU and how loaded it was"),
-    ):
-        p.add_argument(f"--{name}", required=True, help=what)
-    p.add_argument("--replicates", type=int, required=True, help="seeded replicates per fit")
-    p.add_argument("--minutes", type=float, required=True, help="wall time of the fits")
-    p.add_argument("--out", required=True, help="data/chapter4/reference_fits")
-    p.set_defaults(func=_ship)
 
     p = sub.add_parser("score-colour", help="score the Colour policy alone (Tables 4.1, 4.5)")
     p.add_argument("--fit-input", required=True, help="results/motion/individual/fit_input.parquet")

@@ -21,7 +21,7 @@ COMMANDS = {
     "motion-fit-input": "motion_inputs",
     "fit-policy": "fit",
     "score-colour": "fit",
-    "ship-fits": "fit",
+    "ship-fits": "reference",
     "fit-negotiation": "fit",
     "pin-start": "fit",
     "recover": "recovery",

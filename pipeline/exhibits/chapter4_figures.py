@@ -8,6 +8,8 @@ ellipse at the participant's side of the table) and the block the model predicts
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -185,11 +187,15 @@ def animate_trial(
 
 
 def model_figures(
-    individual: FitJob, distance: FitResult, dyadic: FitJob, negotiation: FitResult, gif_path
+    individual: FitJob,
+    distance: FitResult,
+    dyadic: FitJob,
+    negotiation: FitResult,
+    gif_path: Path | None,
 ) -> dict[str, tuple[plt.Figure, str]]:
     """Figs 4.3-4.5 from held-out trials, each with the words that say which trial and
     moment it shows (the registry caption goes before them), and the trial animation
-    written to gif_path."""
+    written to gif_path (none without one)."""
     substeps = individual.settings.substeps
     params = distance.parameter_arrays()
     predictions = replay(params, individual.scenes, substeps)[0]
@@ -212,7 +218,8 @@ def model_figures(
             ("fig_4_4", second, "approaching the second block after placing the first"),
         )
     }
-    animate_trial(params, individual.scenes, row, predictions, gif_path, substeps)
+    if gif_path is not None:
+        animate_trial(params, individual.scenes, row, predictions, gif_path, substeps)
     out["fig_4_5"] = _figure_4_5(dyadic, negotiation)
     return out
 

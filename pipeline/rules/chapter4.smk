@@ -139,6 +139,38 @@ rule reference_tables:
         " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
+rule reference_figures:
+    input:
+        shipped=REFERENCE_FITS,
+        individual_fit_input="results/motion/individual/fit_input.parquet",
+        individual_logs=motion_logs("individual"),
+        dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
+        dyadic_logs=motion_logs("dyadic"),
+    output:
+        outputs_of(registry.of_rule("reference_figures")),
+    params:
+        shipped=REFERENCE_FITS_DIR,
+        label=MOTION_LABEL,
+        individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
+        dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
+        seed=SEED,
+        settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
+        inputs=MOTION_DIGEST,
+        code=code("chapter4"),
+    conda:
+        ENV
+    log:
+        "logs/reference_figures.log",
+    shell:
+        "python -m pipeline chapter4-figures --shipped {params.shipped}"
+        " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
+        " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
+        " --distance-fit {params.shipped}/distance/r1/fit.json"
+        " --negotiation-fit {params.shipped}/negotiation_distance/r1/fit.json"
+        " --seed {params.seed} --settings {params.settings:q}"
+        " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
 rule chapter4_figures:
     input:
         individual_fit_input="results/motion/individual/fit_input.parquet",

@@ -81,3 +81,30 @@ def test_each_shipped_fit_replays_its_recorded_training_error(cohort):
             job.scenes.subset(rows), LAYER_BUCKETS, substeps=settings.substeps,
         )[0]  # fmt: skip
         assert error == pytest.approx(fit.train_error, abs=1e-12), layer_id
+
+
+def test_figs_4_3_to_4_5_of_the_shipped_fits_show_one_peak_or_none(cohort):
+    """Read as the thesis reads a field: at each figure's moment, every panel's field holds
+    one block above threshold or none, never several (the panel title says 'undecided')."""
+    import matplotlib.pyplot as plt
+
+    from pipeline.exhibits.chapter4_figures import model_figures
+
+    _, fits = read_shipped(SHIPPED)
+    settings = _settings()
+    individual = prepare(
+        settings, cohort / "individual_fit_input.parquet", cohort / "individual",
+        "distance", False, False,
+    )  # fmt: skip
+    dyadic = prepare(
+        settings, cohort / "dyadic_fit_input.parquet", cohort / "dyadic", "distance", False, True
+    )
+    figures = model_figures(
+        individual, fits["distance"][0], dyadic, fits["negotiation_distance"][0], None
+    )
+    assert set(figures) == {"fig_4_3", "fig_4_4", "fig_4_5"}
+    for figure_id, (fig, _) in figures.items():
+        titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+        assert titles and all("predicted" in t for t in titles), figure_id
+        assert not any("undecided" in t for t in titles), (figure_id, titles)
+        plt.close(fig)
