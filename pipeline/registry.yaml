@@ -618,7 +618,7 @@ figures:
     chapter: "4"
     rule: recovery_exhibits
     label: "Parameter recovery"
-    caption: "Recovered against true parameters (each scaled to its search box), one point per generating set (hollow: a fit that did not converge), and each set's test accuracy, the generating model beside the fitted one."
+    caption: "Recovered against true parameters (each scaled to its search box), one point per generating set (hollow: a fit that did not converge), and each set's test accuracy: the generating model (the ceiling) beside the fitted one, with the nearest-block baseline."
   - id: anim_trial_distance
     chapter: "4"
     rule: chapter4_figures

@@ -25,7 +25,7 @@ COMMANDS = {
     "fit-negotiation": "fit",
     "pin-start": "fit",
     "recover": "recovery",
-    "recovery-exhibits": "recovery",
+    "recovery-exhibits": "recovery_exhibits",
     "simulate-sessions": "closed_loop",
     "closed-loop-input": "closed_loop",
     "closed-loop-exhibits": "closed_loop",

@@ -1,4 +1,5 @@
-"""Steps of the parameter-recovery experiment: one generating set, then its exhibits."""
+"""The parameter-recovery step: simulate and fit one generating set (its exhibits are
+`pipeline.cli.recovery_exhibits`, a step of their own)."""
 
 from __future__ import annotations
 
@@ -8,9 +9,6 @@ from pathlib import Path
 
 from pipeline.chapter4.recovery import RecoverySettings, recover
 from pipeline.cli.arguments import json_value
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.recovery import parameter_table, recovery_figure, recovery_table
-from pipeline.exhibits.render import write_table
 from pipeline.io import write_text
 
 
@@ -18,23 +16,6 @@ def _recover(args: argparse.Namespace) -> None:
     settings = RecoverySettings(seed=args.seed, **args.settings)
     record = recover(settings, args.set, Path(args.checkpoint), args.workers)
     write_text(args.out, json.dumps(record, indent=2) + "\n")
-
-
-def _exhibits(args: argparse.Namespace) -> None:
-    records = [json.loads(Path(p).read_text()) for p in args.records]
-    records.sort(key=lambda r: r["set"])
-    label = f"{args.data_label} (people deciding with known DNF parameters)"
-    tables = Path(args.tables_dir)
-    write_table("table_recovery", recovery_table(records), label, tables / "table_recovery")
-    write_table(
-        "table_recovery_parameters",
-        parameter_table(records),
-        label,
-        tables / "table_recovery_parameters",
-    )
-    save_figure(
-        recovery_figure(records), "fig_recovery", label, Path(args.figures_dir) / "fig_recovery"
-    )
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -53,10 +34,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--checkpoint", required=True, help="optimiser state after each generation")
     p.add_argument("--out", required=True, help="output record (JSON)")
     p.set_defaults(func=_recover)
-
-    p = sub.add_parser("recovery-exhibits", help="the recovery table and figure from the sets")
-    p.add_argument("--records", nargs="+", required=True, help="the sets' records (JSON)")
-    p.add_argument("--data-label", required=True, help="data source named in the captions")
-    p.add_argument("--tables-dir", required=True)
-    p.add_argument("--figures-dir", required=True)
-    p.set_defaults(func=_exhibits)

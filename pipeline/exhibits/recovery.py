@@ -177,7 +177,9 @@ def recovery_figure(records: Sequence[dict]) -> plt.Figure:
             color=colour,
             label=label,
         )
-    ax.set_xticks(sets, [f"set {r['set']}" for r in records])
-    ax.set(ylim=(0, 100), ylabel="test accuracy (%)", title="accuracy")
-    ax.legend(fontsize=7, loc="lower right")
+    nearest = [r["accuracy"]["nearest_block"]["test"]["mean"] for r in records]
+    ax.plot(sets, nearest, "_", color="black", ms=14, mew=2, label="nearest block")
+    ax.set_xticks(sets, [str(r["set"]) for r in records], fontsize=8)
+    ax.set(ylim=(0, 100), xlabel="generating set", ylabel="test accuracy (%)", title="accuracy")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=2)
     return fig

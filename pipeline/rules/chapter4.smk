@@ -228,7 +228,7 @@ rule recovery_exhibits:
         outputs_of(registry.of_rule("recovery_exhibits")),
     params:
         label=f"synthetic recovery cohorts, seed {SEED}",
-        code=code("recovery"),
+        code=code("recovery_exhibits"),
     conda:
         ENV
     log:
