@@ -124,7 +124,7 @@ rule reference_tables:
     output:
         outputs_of(registry.of_rule("reference_tables")),
     params:
-        shipped=REFERENCE_FITS_DIR,
+        shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=f"reference fits of the synthetic motion cohort (data/chapter4/reference_fits)",
         code=code("chapter4"),
     conda:
@@ -142,6 +142,8 @@ rule reference_tables:
 rule reference_figures:
     input:
         shipped=REFERENCE_FITS,
+        distance=f"{REFERENCE_FITS_DIR}/distance/r1/fit.json",
+        negotiation=f"{REFERENCE_FITS_DIR}/negotiation_distance/r1/fit.json",
         individual_fit_input="results/motion/individual/fit_input.parquet",
         individual_logs=motion_logs("individual"),
         dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
@@ -149,7 +151,7 @@ rule reference_figures:
     output:
         outputs_of(registry.of_rule("reference_figures")),
     params:
-        shipped=REFERENCE_FITS_DIR,
+        shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=MOTION_LABEL,
         individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
         dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
@@ -165,8 +167,7 @@ rule reference_figures:
         "python -m pipeline chapter4-figures --shipped {params.shipped}"
         " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
         " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
-        " --distance-fit {params.shipped}/distance/r1/fit.json"
-        " --negotiation-fit {params.shipped}/negotiation_distance/r1/fit.json"
+        " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
