@@ -60,6 +60,11 @@ def _tables(args: argparse.Namespace) -> None:
     save_figure(figure, "fig_conflicts", args.data_label, Path(args.figures_dir) / "fig_conflicts")
 
 
+def _fit_inputs(args: argparse.Namespace) -> dict[str, Path]:
+    """This run's fitting inputs, to compare with the ones the shipped fits were fitted to."""
+    return {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
+
+
 def _reference_tables(args: argparse.Namespace) -> None:
     """Tables 4.1-4.3 and the conflicts figure from the shipped reference fits, each noting
     where they come from and whether this run's cohort is the one they were fitted to."""
@@ -68,8 +73,7 @@ def _reference_tables(args: argparse.Namespace) -> None:
     layers = {k.removeprefix("negotiation_"): v for k, v in shipped.items() if k not in fits}
     reported = read_reported(args.reported)
     precision = registry.precision_by_id("reference_tables")
-    inputs = {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
-    note = provenance_note(provenance, inputs)
+    note = provenance_note(provenance, _fit_inputs(args))
     built = {
         "table_4_1_reference": table_4_1(fits, reported, precision["table_4_1_reference"]),
         "table_4_2_reference": table_4_2(fits, layers, precision["table_4_2_reference"]),
@@ -100,11 +104,10 @@ def _figures(args: argparse.Namespace) -> None:
     fits come from."""
     settings = Chapter4Settings(seed=args.seed, **args.settings)
     out = Path(args.figures_dir)
-    inputs = {"individual": Path(args.individual_fit_input), "dyadic": Path(args.dyadic_fit_input)}
     suffix, note = "", ""
     if args.shipped:
         suffix = "_reference"
-        note = " " + provenance_note(read_shipped(Path(args.shipped))[0], inputs)
+        note = " " + provenance_note(read_shipped(Path(args.shipped))[0], _fit_inputs(args))
     else:
         save_figure(kernel_shapes(), "fig_3_4", None, out / "fig_3_4")
     individual = prepare(

@@ -11,11 +11,9 @@ from pipeline import config as pipeline_config
 from pipeline.chapter4.fit import as_params, dyad_interaction
 from pipeline.chapter4.reference import read_shipped, sha256
 from pipeline.chapter4.run import LAYER_BUCKETS, Chapter4Settings, _training_rows, prepare
-from pipeline.ingest.motion import TABLES, write_parquet
-from pipeline.measures.motion import fit_input
 from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
-from pipeline.synthetic.motion import motion_settings, simulate_motion
 from tests.conftest import ROOT
+from tests.pipeline.chapter4.cohort import write_cohort
 
 SHIPPED = ROOT / "data" / "chapter4" / "reference_fits"
 CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml")
@@ -24,15 +22,7 @@ CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml")
 @pytest.fixture(scope="module")
 def cohort(tmp_path_factory):
     """The default config's motion cohort and fitting input, written as the pipeline does."""
-    root = tmp_path_factory.mktemp("cohort")
-    settings = motion_settings(CONFIG["synthetic"]["motion"])
-    for experiment in ("individual", "dyadic"):
-        logs = simulate_motion(experiment, CONFIG["seed"], settings)
-        for name in TABLES:
-            write_parquet(root / experiment / f"{name}.parquet", logs[name])
-        samples = fit_input(logs["samples"], logs["picks"], CONFIG["motion"]["downsample"])
-        write_parquet(root / f"{experiment}_fit_input.parquet", samples)
-    return root
+    return write_cohort(tmp_path_factory.mktemp("cohort"), CONFIG)
 
 
 def _settings() -> Chapter4Settings:

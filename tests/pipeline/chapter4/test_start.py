@@ -11,10 +11,8 @@ from dnf_core.negotiation import as_policy
 from pipeline import config as pipeline_config
 from pipeline.chapter4.result import FitResult
 from pipeline.cli.main import main
-from pipeline.ingest.motion import TABLES, write_parquet
-from pipeline.measures.motion import fit_input
-from pipeline.synthetic.motion import motion_settings, simulate_motion
 from tests.conftest import ROOT
+from tests.pipeline.chapter4.cohort import write_cohort
 
 CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml", ROOT / "config" / "test.yaml")
 POLICY = {"tau": 7.0, "h": -2.7, "c_e": 7.4, "s_e": 1.25, "c_i": 12.0, "s_i": 13.0,
@@ -24,15 +22,7 @@ POLICY = {"tau": 7.0, "h": -2.7, "c_e": 7.4, "s_e": 1.25, "c_i": 12.0, "s_i": 13
 @pytest.fixture(scope="module")
 def cohort(tmp_path_factory):
     """The test config's small motion cohort and fitting input, written as the pipeline does."""
-    root = tmp_path_factory.mktemp("cohort")
-    settings = motion_settings(CONFIG["synthetic"]["motion"])
-    for experiment in ("individual", "dyadic"):
-        logs = simulate_motion(experiment, CONFIG["seed"], settings)
-        for name in TABLES:
-            write_parquet(root / experiment / f"{name}.parquet", logs[name])
-        samples = fit_input(logs["samples"], logs["picks"], CONFIG["motion"]["downsample"])
-        write_parquet(root / f"{experiment}_fit_input.parquet", samples)
-    return root
+    return write_cohort(tmp_path_factory.mktemp("cohort"), CONFIG)
 
 
 def _arguments(cohort, experiment: str, pinned: dict, out) -> list[str]:
