@@ -180,6 +180,9 @@ def recovery_figure(records: Sequence[dict]) -> plt.Figure:
     nearest = [r["accuracy"]["nearest_block"]["test"]["mean"] for r in records]
     ax.plot(sets, nearest, "_", color="black", ms=14, mew=2, label="nearest block")
     ax.set_xticks(sets, [str(r["set"]) for r in records], fontsize=8)
-    ax.set(ylim=(0, 100), xlabel="generating set", ylabel="test accuracy (%)", title="accuracy")
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=2)
+    # the legend inside the axes, above the bars: one outside them made constrained layout's
+    # positions differ in the last printed digit between runs (seen in check-reproducible)
+    ax.set(ylim=(0, 125), xlabel="generating set", ylabel="test accuracy (%)", title="accuracy")
+    ax.set_yticks([0, 20, 40, 60, 80, 100])
+    ax.legend(fontsize=6, loc="upper center", ncol=2, frameon=False)
     return fig
