@@ -83,5 +83,5 @@ bench-sessions: $(STAMP)  ## closed-loop sessions batched against one at a time
 	$(BIN)/python -m benchmarks.bench_sessions
 
 clean:  ## remove generated outputs (not the environment)
-	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/ledger.md \
+	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/claims.csv reports/ledger.md \
 	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop

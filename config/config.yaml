@@ -157,3 +157,4 @@ bayes_estimation:
   normal_likelihood: [conflicts]   # tied count differences defeat a Student-t
 
 reported: data/reported/thesis_numbers.csv
+claims: data/reported/claims.yaml   # the headline claims the ledger gives a verdict

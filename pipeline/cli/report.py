@@ -18,6 +18,7 @@ def _report(args: argparse.Namespace) -> None:
         figures_dir=Path(args.figures_dir),
         comparisons_dir=Path(args.comparisons_dir),
         ledger_csv=Path(args.ledger),
+        claims_csv=Path(args.claims),
         config=args.config,
         sources=read_sources(args.sources)
         + [
@@ -34,11 +35,14 @@ def _summary(args: argparse.Namespace) -> None:
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("report", help="the HTML report: exhibits by chapter, ledger, provenance")
+    p = sub.add_parser(
+        "report", help="the HTML report: claims, ledger, exhibits by chapter, provenance"
+    )
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--figures-dir", required=True)
     p.add_argument("--comparisons-dir", required=True)
     p.add_argument("--ledger", required=True, help="reports/ledger.csv")
+    p.add_argument("--claims", required=True, help="reports/claims.csv: a verdict per claim")
     p.add_argument(
         "--config", type=json_value, required=True, help="the run's config as JSON (provenance)"
     )

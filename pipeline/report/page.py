@@ -1,4 +1,5 @@
-"""The HTML report: every table by chapter with its caption, the ledger, provenance.
+"""The HTML report: the thesis's claims and their verdicts, the ledger, every table by
+chapter with its caption, provenance.
 
 A self-contained page (no scripts, CSS inline) rather than Snakemake's ``--report``:
 Snakemake's report records run times and dates, so two runs would never be byte-identical,
@@ -20,6 +21,7 @@ import yaml
 from pipeline import registry
 from pipeline.exhibits.render import caption
 from pipeline.ingest.sources import simulated_roles
+from pipeline.reproduction import claims as claims_module
 from pipeline.reproduction import ledger as ledger_module
 
 PACKAGES = (
@@ -74,20 +76,24 @@ def _image(path: Path) -> str:
     return f"data:image/png;base64,{base64.b64encode(path.read_bytes()).decode()}"
 
 
-def _figure_item(entry: dict, figures_dir: Path, data_label: str) -> dict:
-    """A figure with its registry caption (a figure drawn from a trial says which in the
-    caption printed under the image)."""
+def _numbered(entry: dict) -> bool:
+    """A table or figure the thesis numbers (the project's own exhibits carry a label)."""
+    return "label" not in entry
+
+
+def _figure_item(entry: dict, figures_dir: Path) -> dict:
+    """A figure under its title; its caption is the one the image prints."""
     name = registry.title(entry["id"])
     fmt = entry.get("formats", registry.FIGURE_FORMATS)[0]
-    source = None if entry.get("data") == "none" else data_label
-    text = html.escape(caption(entry["id"], source))
     image = _image(figures_dir / f"{entry['id']}.{fmt}")
+    # The image prints its own caption with the data source its step names, so the page
+    # shows only the title (the caption once, and no second, page-wide source beside it).
+    alt = html.escape(f"{name}: {caption(entry['id'], None)}")
     return {
         "id": entry["id"],
         "title": name,
-        "html": f'<figure><img src="{image}" '
-        f'alt="{html.escape(name)}" style="max-width:100%"><figcaption><strong>{name}:'
-        f"</strong> {text}</figcaption></figure>",
+        "html": f'<figure><img src="{image}" alt="{alt}" style="max-width:100%">'
+        f"<figcaption><strong>{html.escape(name)}</strong></figcaption></figure>",
         "notes": [],
         "compared": None,
         "numbers": "",
@@ -152,28 +158,69 @@ def _compared(comparisons_dir: Path, entry: dict) -> tuple[str, str]:
     return ", ".join(f"{n} {v}" for v, n in counts.items()), _html_table(shown)
 
 
+def exhibit_anchors() -> dict[str, str]:
+    """data/reported table key -> the id of the exhibit that prints it (its anchor)."""
+    anchors = {}
+    for entry in registry.tables().values():
+        keys = entry["reported"] if isinstance(entry["reported"], list) else [entry["reported"]]
+        for key in keys:
+            anchors.setdefault(key, entry["id"])
+    return anchors
+
+
+def _claims_html(claims: pd.DataFrame, anchors: dict[str, str]) -> str:
+    """The claims table: verdict first, each claim's evidence linked to its exhibits."""
+    rows = []
+    for c in claims.fillna("").itertuples(index=False):
+        tables = [t for t in c.tables.split("; ") if t]
+        links = ", ".join(
+            f'<a href="#{anchors[t]}">{html.escape(t)}</a>' if t in anchors else html.escape(t)
+            for t in tables
+        )
+        css = "claim-" + c.verdict.split()[0]
+        detail = "; ".join(x for x in (c.why, c.note) if x)
+        rows.append(
+            f'<tr id="claim-{html.escape(c.id)}"><td class="{css}">{html.escape(c.verdict)}</td>'
+            f'<td>{html.escape(c.claim)}<div class="notes">{html.escape(c.section)}'
+            f"{' &middot; ' + html.escape(detail) if detail else ''}</div></td>"
+            f"<td>{html.escape(c.thesis_numbers)}</td><td>{html.escape(c.simulation)}</td>"
+            f"<td>{links}</td></tr>"
+        )
+    head = "".join(
+        f"<th>{h}</th>"
+        for h in ("Verdict", "Claim", "Thesis's own numbers", "Simulation", "Evidence")
+    )
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
+
+
 def build(
     *,
     tables_dir: Path,
     figures_dir: Path,
     comparisons_dir: Path,
     ledger_csv: Path,
+    claims_csv: Path,
     config: dict,
     sources: list[dict],
     data_label: str,
 ) -> str:
-    """The report page as a string: every registry exhibit by chapter (figures first), the
-    ledger's summary, provenance."""
+    """The report page as a string: the claims' verdicts, the ledger's summary, every
+    registry exhibit by chapter (the thesis's tables, its figures, then the project's own
+    exhibits), provenance."""
     ledger = pd.read_csv(ledger_csv, dtype={"table": str, "printed": str})
+    claims = pd.read_csv(claims_csv, dtype=str, keep_default_na=False)
     chapters = []
     for key, name in CHAPTERS.items():
         figures = [f for f in registry.figures().values() if f["chapter"] == key]
         tables = [e for e in registry.tables().values() if e["chapter"] == key]
-        items = [_figure_item(e, figures_dir, data_label) for e in figures]
-        items += [
-            _table_item(tables_dir / f"{e['id']}.md", *_compared(comparisons_dir, e))
-            for e in tables
-        ]
+        items = []
+        for thesis in (True, False):  # the thesis's own tables and figures, then the project's
+            items += [
+                _table_item(tables_dir / f"{e['id']}.md", *_compared(comparisons_dir, e))
+                for e in tables
+                if _numbered(e) == thesis
+            ]
+            items += [_figure_item(e, figures_dir) for e in figures if _numbered(e) == thesis]
         if items:
             chapters.append({"name": name, "tables": items})
     summary = ledger_module.summary(ledger).reset_index()
@@ -199,6 +246,9 @@ def build(
         data_label=html.escape(data_label),
         simulated=simulated_roles(sources),
         chapters=chapters,
+        claims=_claims_html(claims, exhibit_anchors()),
+        claim_counts=_html_table(claims_module.counts(claims)),
+        n_claims=len(claims),
         ledger_summary=_html_table(summary),
         n_inconsistent=len(inconsistent),
         inconsistencies=_html_table(inconsistent),

@@ -22,6 +22,13 @@ def run_summary(reports: Path) -> str:
     ]
     if (reports / "report.html").exists():
         lines.append(f"Report: {reports / 'report.html'} (ledger: {reports / 'ledger.md'})")
+    claims_csv = reports / "claims.csv"
+    if claims_csv.exists():
+        found = pd.read_csv(claims_csv, dtype=str).verdict.value_counts()
+        lines.append(
+            f"Claims ({int(found.sum())}, reports/claims.csv): "
+            + ", ".join(f"{n} {v}" for v, n in found.items())
+        )
     ledger_csv = reports / "ledger.csv"
     if ledger_csv.exists():
         counts = summary(pd.read_csv(ledger_csv, dtype={"table": str, "printed": str}))

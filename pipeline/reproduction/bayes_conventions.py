@@ -68,8 +68,10 @@ def pinned_samples(known: Known) -> dict[tuple[str, str], PinnedPairs]:
     table, model, other = MEANS_OF["6.8"]
     samples = []
     for condition in (model, other):
-        mean, mean_tol = known[(table, "conflicts", f"{condition}/mean")]
-        sd, sd_tol = known[(table, "conflicts", f"{condition}/sd")]
+        keys = [(table, "conflicts", f"{condition}/{statistic}") for statistic in ("mean", "sd")]
+        if any(k not in known for k in keys):
+            return pinned  # the thesis's file does not print them: nothing pins a sample
+        (mean, mean_tol), (sd, sd_tol) = (known[k] for k in keys)
         found = samples_with_summary(
             PrintedSummary(mean, mean_tol, sd, sd_tol, CAR_PARTICIPANTS, CAR_TRIALS)
         )

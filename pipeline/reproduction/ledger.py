@@ -3,8 +3,11 @@
 Kinds (../DESIGN.md section 7): ``derived`` from the thesis's own other numbers (each
 check evaluated over the rounding intervals of its inputs, like statcheck); ``data`` from
 the input data; ``by-construction`` where the synthetic cohort was calibrated to it;
-``setting`` for a value copied from the config (never a match of any kind). A
-derived number is internally inconsistent when no check that recomputes it agrees.
+``setting`` for a value copied from the config (never a match of any kind); ``design``
+for a row whose recomputed value the study's design alone fixes (a degree of freedom, a
+word's letters), which therefore cannot fail on data calibrated to that design (the
+``DESIGN_*`` rules below decide it, not a hand-made list). A derived or design number is
+internally inconsistent when no check that recomputes it agrees.
 """
 
 from __future__ import annotations
@@ -17,6 +20,7 @@ import pandas as pd
 from analysis.consistency import implied_correlation
 from analysis.granularity import PrintedSummary, check_mean_sd
 from pipeline.reproduction import bayes_conventions, external
+from pipeline.reproduction import claims as claims_module
 from pipeline.reproduction.derived import (
     DF_ERROR,
     EXP1,
@@ -46,6 +50,12 @@ GRID_SUMMARIES = (
     ("6.4", "conflicts", "model/mean", "model/sd", 16, 3),
     ("6.4", "conflicts", "wizard/mean", "wizard/sd", 16, 3),
 )
+# A row is `design` when its value follows from the design alone: a data row of these
+# columns (a df counts participants and groups, which the input's design sets), a derived
+# check whose method starts so (the design's df; a word's letters against its length).
+DESIGN_COLUMNS = ("df",)
+DESIGN_METHODS = ("design:", "letters of the word")
+INTERNAL_KINDS = ("derived", "design")  # kinds that judge the thesis's numbers by each other
 COLUMNS = [
     "table",
     "row",
@@ -137,7 +147,7 @@ def build(reported: pd.DataFrame, comparisons: pd.DataFrame) -> pd.DataFrame:
     """Ledger rows for every reported number: derived checks, then data comparisons;
     numbers nothing recomputes appear once with verdict not-recomputed or not-reported."""
     frames = [derived_rows(reported), data_rows(comparisons)]
-    ledger = pd.concat([f for f in frames if not f.empty], ignore_index=True)
+    ledger = with_design_kind(pd.concat([f for f in frames if not f.empty], ignore_index=True))
     covered = set(zip(ledger.table, ledger.row, ledger.column, strict=True))
     rest = []
     for r in reported.itertuples(index=False):
@@ -150,6 +160,11 @@ def build(reported: pd.DataFrame, comparisons: pd.DataFrame) -> pd.DataFrame:
                     "printed": r.printed,
                     "status": r.status,
                     "reported": r.value,
+                    "tolerance": (
+                        np.nan
+                        if pd.isna(r.value)
+                        else tolerance(r.printed, r.status, r.value, r.column)
+                    ),
                     "kind": "none",
                     "verdict": "not-reported" if pd.isna(r.value) else "not-recomputed",
                 }
@@ -165,9 +180,18 @@ def build(reported: pd.DataFrame, comparisons: pd.DataFrame) -> pd.DataFrame:
     )
 
 
+def with_design_kind(rows: pd.DataFrame) -> pd.DataFrame:
+    """Rows the design alone fixes moved to kind `design` (DESIGN_COLUMNS, DESIGN_METHODS)."""
+    data_design = (rows.kind == "data") & rows.column.isin(DESIGN_COLUMNS)
+    derived_design = (rows.kind == "derived") & rows.method.fillna("").str.startswith(
+        DESIGN_METHODS
+    )
+    return rows.assign(kind=rows.kind.mask(data_design | derived_design, "design"))
+
+
 def inconsistencies(ledger: pd.DataFrame) -> pd.DataFrame:
-    """Numbers no derived check reproduces, with the closest check as the reason."""
-    derived = ledger[ledger.kind == "derived"]
+    """Numbers no derived or design check reproduces, with the closest check as the reason."""
+    derived = ledger[ledger.kind.isin(INTERNAL_KINDS)]
     keys = ["table", "row", "column"]
     ok = derived[derived.verdict == "match"][keys].drop_duplicates()
     bad = derived.merge(ok, on=keys, how="left", indicator=True)
@@ -206,7 +230,7 @@ def summary(ledger: pd.DataFrame) -> pd.DataFrame:
 def contradicted(ledger: pd.DataFrame) -> pd.DataFrame:
     """Numbers some derived check reproduces while another contradicts (e.g. an F that is
     its own table's MS ratio but not what Table 5.2's SDs give)."""
-    derived = ledger[ledger.kind == "derived"]
+    derived = ledger[ledger.kind.isin(INTERNAL_KINDS)]
     keys = ["table", "row", "column"]
     ok = derived[derived.verdict == "match"][keys].drop_duplicates()
     failing = derived[derived.verdict == "differs"].merge(ok, on=keys)
@@ -223,8 +247,9 @@ def contradicted(ledger: pd.DataFrame) -> pd.DataFrame:
     )
 
 
-def markdown(ledger: pd.DataFrame, data_label: str) -> str:
-    """ledger.md: summary, the inconsistencies with reasons, then every row."""
+def markdown(ledger: pd.DataFrame, data_label: str, claims: pd.DataFrame | None = None) -> str:
+    """ledger.md: the claims' verdicts, the summary, the inconsistencies with reasons, then
+    every row."""
     counts = summary(ledger).reset_index()
     inconsistent = inconsistencies(ledger)
     partly = contradicted(ledger)
@@ -245,9 +270,11 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         "(evidence only when the data is real); `by-construction` = the synthetic "
         "cohort was calibrated to it (no evidence); `setting` = a value the config sets, "
         "printed beside the thesis's (no evidence, never a match); `none` = nothing "
-        "recomputes it yet. A number "
+        "recomputes it yet; `design` = fixed by the study's design alone (a df, a word's "
+        "letters): it can contradict the thesis but is no evidence for it. A number "
         "counts once per kind, as a match if any method of that kind matches.",
         "",
+        *_claims_section(claims),
         "## Summary",
         "",
         counts.to_markdown(index=False),
@@ -308,6 +335,28 @@ def markdown(ledger: pd.DataFrame, data_label: str) -> str:
         "",
     ]
     return "\n".join(lines)
+
+
+def _claims_section(claims: pd.DataFrame | None) -> list[str]:
+    """The claims table (pipeline/reproduction/claims.py's rule), first in the ledger."""
+    if claims is None:
+        return []
+    shown = claims[["id", "section", "claim", "verdict", "thesis_numbers", "simulation", "why"]]
+    shown = shown.rename(columns={"thesis_numbers": "thesis's own numbers"})
+    tally = claims_module.counts(claims)
+    return [
+        f"## The thesis's claims ({len(claims)})",
+        "",
+        "Each headline claim (data/reported/claims.yaml) judged by one rule, from evidence "
+        "that can fail: its checks against the printed numbers, the derived checks of the "
+        "cells it rests on, the closed-loop sessions' finding where they predict it, and the "
+        "data rows only when the input is real.",
+        "",
+        _table(tally),
+        "",
+        _table(shown),
+        "",
+    ]
 
 
 def _bayes_section(ledger: pd.DataFrame) -> list[str]:

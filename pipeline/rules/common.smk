@@ -113,6 +113,9 @@ else:
     MOTION_KIND = "real"
     MOTION_LABEL = " and ".join(f"{e} logs in {d}" for e, d in RAW_MOTION_DIRS.items())
 
+# The claims' data rows are evidence only when every input is real (pipeline/reproduction/claims.py).
+REAL_DATA = HRC_KIND == "real" and INTERVIEWS_KIND == "real" and MOTION_KIND == "real"
+
 MOTION_DIRS = {e: f"results/inputs/motion/{e}" for e in MOTION_EXPERIMENTS}
 MOTION_SOURCES = [f"{d}/sources.json" for d in MOTION_DIRS.values()]
 raw_motion_logs = partial(helpers.motion_logs, RAW_MOTION_DIRS)

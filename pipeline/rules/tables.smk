@@ -58,11 +58,16 @@ rule ledger:
     input:
         reported=config["reported"],
         comparisons=COMPARISONS,
+        claims=config["claims"],
+        effects="reports/tables/table_closed_loop_effects.csv",
     output:
         csv="reports/ledger.csv",
+        claims="reports/claims.csv",
         markdown="reports/ledger.md",
     params:
         label=DATA_LABEL,
+        alpha=config["analysis"]["alpha"],
+        real=" --real-data" if REAL_DATA else "",
         code=code("ledger"),
     conda:
         ENV
@@ -70,13 +75,16 @@ rule ledger:
         "logs/ledger.log",
     shell:
         "python -m pipeline ledger --reported {input.reported} --comparisons {input.comparisons}"
-        " --data-label {params.label:q} --csv {output.csv} --markdown {output.markdown} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+        " --claims {input.claims} --effects {input.effects} --alpha {params.alpha}{params.real}"
+        " --data-label {params.label:q} --csv {output.csv} --claims-csv {output.claims}"
+        " --markdown {output.markdown} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule report:
     input:
         exhibits=EXHIBIT_OUTPUTS,
         ledger="reports/ledger.csv",
+        claims="reports/claims.csv",
         sources=[HRC_SOURCES, *MOTION_SOURCES],
         reference=[config["reported"], *([TARGETS] if TARGETS else [])],
     output:
@@ -92,7 +100,8 @@ rule report:
         "logs/report.log",
     shell:
         "python -m pipeline report --tables-dir reports/tables --figures-dir reports/figures"
-        " --comparisons-dir reports/comparison --ledger {input.ledger} --config {params.config:q}"
+        " --comparisons-dir reports/comparison --ledger {input.ledger} --claims {input.claims}"
+        " --config {params.config:q}"
         " --sources {input.sources} --reference {input.reference} --data-label {params.label:q}"
         " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -105,6 +114,7 @@ rule manifest:
         ANN_RUNS,
         ALL_RAW_MOTION_LOGS if SYNTHETIC_MOTION else [],
         "reports/ledger.csv",
+        "reports/claims.csv",
         "reports/ledger.md",
         "reports/report.html",
     output:
