@@ -7,6 +7,7 @@ what was expected, so a researcher can fix the file without reading a traceback.
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 import pandas as pd
@@ -22,6 +23,7 @@ from pipeline.constants import (
     PERDITA_ITEMS,
 )
 from pipeline.errors import InputError
+from pipeline.ingest.encoding import read_text
 from pipeline.ingest.validation import validate
 
 EXPERIMENTS = ["exp1", "exp2", "car"]
@@ -171,9 +173,9 @@ def read_validated(path: Path, schema: pa.DataFrameSchema) -> pd.DataFrame:
     """Read a CSV and validate it; raise InputError listing every problem found."""
     path = Path(path)
     try:
-        frame = pd.read_csv(path, dtype=str, keep_default_na=False, na_values=[""])
-    except FileNotFoundError as err:
-        raise InputError(f"{path}: file not found") from err
+        frame = pd.read_csv(
+            io.StringIO(read_text(path)), dtype=str, keep_default_na=False, na_values=[""]
+        )
     except pd.errors.EmptyDataError as err:
         raise InputError(f"{path}: file is empty; expected a header and rows") from err
     return validate(path, frame, schema, _WIDE_CHECK_COLUMN, file_lines=True)

@@ -12,6 +12,7 @@ vertical, seconds from the first frame, and the sampling rate the pipeline expec
 from __future__ import annotations
 
 import csv
+import io
 import struct
 import warnings
 from dataclasses import dataclass
@@ -21,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.errors import InputError
+from pipeline.ingest.encoding import read_text
 
 UNITS_IN_METRES = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
 MANIFEST_COLUMNS = (
@@ -107,7 +109,7 @@ def read_vicon_csv(path: Path | str, marker: str) -> Track:
     """`marker`'s track from a Vicon Nexus "Trajectories" CSV export; empty cells are NaN."""
     path = Path(path)
     try:
-        lines = list(csv.reader(path.read_text(encoding="utf-8-sig").splitlines()))
+        lines = list(csv.reader(read_text(path).splitlines()))
     except OSError as err:
         raise InputError(f"{path}: cannot read ({err})") from None
     if len(lines) < 5 or lines[0][:1] != ["Trajectories"]:
@@ -161,7 +163,7 @@ def samples_from_manifest(
     """The samples table of every trial a manifest CSV lists (one row per file: file,
     format, marker, experiment, condition, group, trial, agent; files relative to it)."""
     manifest_path = Path(manifest_path)
-    manifest = pd.read_csv(manifest_path, dtype=str, keep_default_na=False)
+    manifest = pd.read_csv(io.StringIO(read_text(manifest_path)), dtype=str, keep_default_na=False)
     missing = [c for c in MANIFEST_COLUMNS if c not in manifest.columns]
     if missing:
         raise InputError(

@@ -94,3 +94,27 @@ def test_interview_code_outside_its_question(tmp_path, targets):
         read_validated(path, INTERVIEWS_SCHEMA)
     assert "column 'code': rows 3 (file lines 4)" in str(err.value)
     assert "Delighted" in str(err.value)
+
+
+@pytest.mark.parametrize("encoding", ["utf-8", "utf-8-sig", "utf-16"])
+def test_spreadsheet_encodings_are_read_alike(tmp_path, cohort, encoding):
+    characters, _ = cohort
+    plain = read_validated(_write(tmp_path, characters, "plain.csv"), HRC_CHARACTERS_SCHEMA)
+    path = tmp_path / f"{encoding}.csv"
+    path.write_bytes(characters.to_csv(index=False).encode(encoding))
+    pd.testing.assert_frame_equal(read_validated(path, HRC_CHARACTERS_SCHEMA), plain)
+
+
+def test_a_latin1_file_is_named_with_its_line_and_the_encodings_expected(tmp_path, cohort):
+    characters, _ = cohort
+    text = characters.to_csv(index=False).splitlines()
+    text[3] = text[3].replace(text[3].split(",")[0], "exp1_é", 1)
+    path = tmp_path / "latin1.csv"
+    path.write_bytes("\n".join(text).encode("latin-1"))
+    with pytest.raises(InputError, match=r"latin1\.csv: line 4, byte \d+: .* is not UTF-8; expected"):
+        read_validated(path, HRC_CHARACTERS_SCHEMA)
+
+
+def test_a_directory_in_place_of_a_file(tmp_path):
+    with pytest.raises(InputError, match="is a directory; expected a file"):
+        read_validated(tmp_path, HRC_CHARACTERS_SCHEMA)
