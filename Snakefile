@@ -16,6 +16,8 @@ configfile: "config/config.yaml"
 
 
 try:
+    for path in workflow.configfiles:  # what Snakemake's own reading lets pass: repeated keys
+        pipeline_config.read_yaml(path)
     pipeline_config.validate(config, " + ".join(map(str, workflow.configfiles)) or "config")
 except InputError as err:
     sys.exit(f"error: {err}")

@@ -91,13 +91,58 @@ def merge(base: Mapping, overlay: Mapping) -> dict:
     return out
 
 
+class _StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, refusing a key given twice in one mapping (PyYAML keeps the
+    last silently; YAML 1.2 calls such a file invalid). Hand-written: the maintained
+    loaders that refuse duplicates (ruamel.yaml) are not among our dependencies, and this
+    is one method."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None,
+                    None,
+                    f"key {key!r} given twice (first on line {seen[key] + 1})",
+                    key_node.start_mark,
+                )
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
+
+
+def read_yaml(path: Path | str) -> dict:
+    """One config file as a mapping; InputError with the file and line when it is not
+    valid YAML, repeats a key, or is not a mapping of keys."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory; expected a YAML config file")
+    try:
+        document = yaml.load(path.read_text(encoding="utf-8"), Loader=_StrictLoader)
+    except FileNotFoundError as err:
+        raise InputError(f"{path}: config file not found") from err
+    except UnicodeDecodeError as err:
+        raise InputError(f"{path}: not UTF-8 text (byte {err.start}); expected YAML") from err
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        problem = getattr(err, "problem", None) or str(err)
+        expected = "each key once" if "given twice" in problem else "a YAML mapping of keys"
+        raise InputError(f"{path}: {where}{problem}; expected {expected}") from err
+    if document is None:
+        return {}
+    if not isinstance(document, dict):
+        raise InputError(
+            f"{path}: holds a {type(document).__name__}; expected a YAML mapping of keys"
+        )
+    return document
+
+
 def load(*paths: Path | str) -> dict:
     """Read YAML configs, each laid over the ones before it, and validate the result."""
     config: dict = {}
-    for path in map(Path, paths):
-        try:
-            config = merge(config, yaml.safe_load(path.read_text()) or {})
-        except FileNotFoundError as err:
-            raise InputError(f"{path}: config file not found") from err
+    for path in paths:
+        config = merge(config, read_yaml(path))
     validate(config, " + ".join(map(str, paths)))
     return config

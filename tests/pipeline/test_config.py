@@ -98,3 +98,25 @@ def test_the_conda_environment_installs_the_lock_on_the_projects_python(root):
     python = next(d for d in env["dependencies"] if isinstance(d, str) and d.startswith("python="))
     project = (root / "pyproject.toml").read_text()
     assert f'requires-python = ">={python.split("=")[1]}' in project
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("seed: 1\nseed: 2\n", "line 2, column 1: key 'seed' given twice (first on line 1)"),
+        ("bayes:\n  runs: 1\n  runs: 2\n", "line 3, column 3: key 'runs' given twice"),
+        ("seed: [1, 2\nfoo: 1\n", "line 2, column 4: expected ',' or ']'"),
+        ("- seed\n", "holds a list; expected a YAML mapping of keys"),
+    ],
+)
+def test_an_overlay_that_is_not_one_mapping_is_named_with_its_line(root, tmp_path, text, message):
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text(text)
+    with pytest.raises(InputError) as error:
+        config.load(root / "config" / "config.yaml", overlay)
+    assert str(error.value).startswith(f"{overlay}: ") and message in str(error.value)
+
+
+def test_a_directory_given_as_a_config_file(tmp_path):
+    with pytest.raises(InputError, match="is a directory; expected a YAML config file"):
+        config.read_yaml(tmp_path)
