@@ -22,8 +22,7 @@ import yaml
 from threadpoolctl import threadpool_limits
 
 from pipeline.chapter4.result import FitResult
-from pipeline.cli.closed_loop import session_settings
-from pipeline.synthetic.sessions import plans, simulate_sessions
+from pipeline.synthetic.sessions import plans, session_settings, simulate_sessions
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -122,6 +122,11 @@ ann:
 closed_loop:
   participants: 40                     # per experiment, as in Section 5.5
   human: {adherence: 0.9, wait_for_robot: 0.2, adapt_step: 0.15, notice_robot: 0.5, reset_s: 5.0}
+  # The one setting fitted to the thesis (pipeline/synthetic/pace.py): the person's think
+  # time before each block, so that this condition's mean session time is the thesis's
+  # printed one (Table 5.2's 495.8 s); its first `participants` are simulated at each think
+  # time of the grid, the value interpolated. Every other closed-loop number is a prediction.
+  calibration: {experiment: exp1, condition: no_negotiation, participants: 10, think_s: [0, 8, 16]}
   robot: {ready_xy: [-0.25, 0.28], speed_m_s: 0.15, min_move_s: 1.0, grasp_s: 2.5, place_s: 2.0, wait_s: 1.0}
   wizard: {delay_s: 0.5, lapse: 0.05}
   power: {resamples: 400, n_grid: [10, 20, 40, 80, 160]}

@@ -22,6 +22,7 @@ chapter4:
 
 closed_loop:
   participants: 6
+  calibration: {participants: 4}
   power: {resamples: 50}
 
 ann:

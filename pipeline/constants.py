@@ -23,6 +23,8 @@ HRC_CONDITIONS = MappingProxyType(
         "car": ("model", "wizard"),
     }
 )
+# The thesis's tables of the objective measures' means and SDs per HRC experiment.
+DESCRIPTIVE_TABLES = MappingProxyType({"exp1": "5.2", "exp2": "5.7"})
 # The experiments whose trials are the characters of Section 5.4 (the car task has its own).
 CHARACTER_EXPERIMENTS: tuple[str, ...] = ("exp1", "exp2")
 CONDITION_LABELS = MappingProxyType(

@@ -4,6 +4,7 @@ robot, make them an HRC input, and render their exhibits."""
 from __future__ import annotations
 
 import argparse
+import json
 import pickle
 from pathlib import Path
 
@@ -20,30 +21,14 @@ from pipeline.ingest.motion import write_parquet
 from pipeline.io import atomic_path, write_csv
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported
-from pipeline.synthetic.motion import MotionSettings
-from pipeline.synthetic.robot import RobotSettings
-from pipeline.synthetic.sessions import HumanSettings, SessionSettings, simulate_sessions
-from pipeline.synthetic.wizard import WizardSettings
-
-
-def session_settings(section: dict, grid_cell_m: float, substeps: int = 1) -> SessionSettings:
-    """SessionSettings from the config's closed_loop section (and the fits' grid and field
-    steps per sample)."""
-    robot = dict(section["robot"])
-    robot["ready_xy"] = tuple(robot["ready_xy"])
-    return SessionSettings(
-        participants=section["participants"],
-        grid_cell_m=grid_cell_m,
-        substeps=substeps,
-        human=HumanSettings(**section["human"]),
-        robot=RobotSettings(**robot),
-        wizard=WizardSettings(**section["wizard"]),
-        motion=MotionSettings(),
-    )
+from pipeline.synthetic.pace import read_pace
+from pipeline.synthetic.sessions import session_settings, simulate_sessions
 
 
 def _simulate(args: argparse.Namespace) -> None:
-    settings = session_settings(args.settings, args.grid_cell_m, args.substeps)
+    settings = session_settings(
+        args.settings, args.grid_cell_m, args.substeps, read_pace(args.pace)
+    )
     policy, layer = FitResult.read(args.policy_fit), FitResult.read(args.layer_fit)
     if layer.policy != policy.parameters:
         raise ValueError(f"{args.layer_fit} rides on another policy than {args.policy_fit}")
@@ -68,8 +53,9 @@ def _exhibits(args: argparse.Namespace) -> None:
     reported = read_reported(args.reported)
     tables, figures = Path(args.tables_dir), Path(args.figures_dir)
     label = args.data_label
-    write_table("table_closed_loop_effects", exhibits.effects_table(measures, reported), label,
-                tables / "table_closed_loop_effects")  # fmt: skip
+    pace = json.loads(Path(args.pace).read_text())
+    effects = exhibits.effects_table(measures, reported, pace)
+    write_table("table_closed_loop_effects", effects, label, tables / "table_closed_loop_effects")
     power = exhibits.power_table(
         measures, args.power["n_grid"], args.power["resamples"], args.alpha, args.seed
     )
@@ -105,6 +91,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--policy-fit", required=True, help="the integrator's fit JSON")
     p.add_argument("--layer-fit", required=True, help="the negotiation layer's fit JSON")
+    p.add_argument("--pace", required=True, help="the calibrated think time (JSON, calibrate-pace)")
     p.add_argument("--characters", required=True, help="output: rows of hrc_characters (CSV)")
     p.add_argument("--samples", required=True, help="output: positions and decisions (Parquet)")
     p.add_argument("--frames", required=True, help="output: one character's fields (pickle)")
@@ -120,6 +107,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--sessions", required=True, help="the sessions' hrc_characters rows")
     p.add_argument("--frames", required=True, help="the recorded character (pickle)")
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--pace", required=True, help="the pace calibration record (JSON)")
     p.add_argument("--power", type=json_value, required=True, help="JSON: closed_loop.power")
     p.add_argument("--alpha", type=float, required=True)
     p.add_argument("--seed", type=int, required=True)

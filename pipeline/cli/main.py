@@ -26,6 +26,7 @@ COMMANDS = {
     "pin-start": "fit",
     "recover": "recovery",
     "recovery-exhibits": "recovery_exhibits",
+    "calibrate-pace": "closed_loop_pace",
     "simulate-sessions": "closed_loop",
     "closed-loop-input": "closed_loop",
     "closed-loop-exhibits": "closed_loop",

@@ -26,13 +26,17 @@ from scipy import stats  # noqa: E402
 
 from analysis import anova1, cohens_d, cohens_dz  # noqa: E402
 from analysis.bayesian import correlated_ttest, normalise  # noqa: E402
-from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_LABELS  # noqa: E402
+from pipeline.constants import (  # noqa: E402
+    CONDITION_LABELS,
+    DESCRIPTIVE_TABLES,
+    HRC_CONDITIONS,
+    MEASURE_LABELS,
+)
 from pipeline.exhibits.chapter5 import normalisation_of  # noqa: E402
 from pipeline.exhibits.table import BuiltTable, long_values  # noqa: E402
 from pipeline.measures.hrc import paired_values  # noqa: E402
 
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
-DESCRIPTIVES = {"exp1": "5.2", "exp2": "5.7"}  # the thesis's tables of means and SDs
 SIMILAR = 0.95  # P(ROPE) from which the comparison reads "similar"
 
 
@@ -47,16 +51,21 @@ def _sign(value: float) -> str:
     return "-" if not np.isfinite(value) else ("lower" if value < 0 else "higher")
 
 
-def effects_table(measures: pd.DataFrame, reported: pd.DataFrame) -> BuiltTable:
-    """Rows: experiment x measure; closed-loop effects beside the thesis's means."""
+def effects_table(
+    measures: pd.DataFrame, reported: pd.DataFrame, pace: Mapping | None = None
+) -> BuiltTable:
+    """Rows: experiment x measure; closed-loop effects beside the thesis's means. `pace` is
+    the calibration record (pipeline.synthetic.pace): the one mean fitted to the thesis is
+    marked so in the Kind column, every other number is a prediction."""
+    calibrated = None if pace is None else (pace["experiment"], pace["condition"])
     rows, values = [], []
-    for experiment in DESCRIPTIVES:
+    for experiment in DESCRIPTIVE_TABLES:
         first, second = HRC_CONDITIONS[experiment]
         labels = CONDITION_LABELS[experiment]
         for measure in OBJECTIVE:
             wide = paired_values(measures, experiment, measure)
             a, b = wide[first].to_numpy(), wide[second].to_numpy()
-            table = DESCRIPTIVES[experiment]
+            table = DESCRIPTIVE_TABLES[experiment]
             thesis_a = _printed(reported, table, measure, f"{first}/mean")
             thesis_b = _printed(reported, table, measure, f"{second}/mean")
             diff, thesis_diff = a.mean() - b.mean(), thesis_a - thesis_b
@@ -79,6 +88,13 @@ def effects_table(measures: pd.DataFrame, reported: pd.DataFrame) -> BuiltTable:
                         if not np.isfinite(thesis_diff)
                         else ("yes" if _sign(diff) == _sign(thesis_diff) else "no")
                     ),
+                    "Kind": (
+                        f"prediction; the {labels[calibrated[1]]} mean is calibration"
+                        if measure == "completion_time"
+                        and calibrated is not None
+                        and calibrated[0] == experiment
+                        else "prediction"
+                    ),
                 }
             )
             values += [
@@ -90,8 +106,15 @@ def effects_table(measures: pd.DataFrame, reported: pd.DataFrame) -> BuiltTable:
         "robot (Experiment 1: with vs without the negotiation layer; Experiment 2: with it vs "
         "the wizard). Difference: the first condition minus the other, per-participant "
         "measures (Section 5.6). Thesis difference: from the means of Tables 5.2 and 5.7.",
-        "d: difference over the pooled SD; d_z: mean paired difference over its SD. The "
-        "sessions' numbers are data of the simulation, not calibrated to the thesis.",
+        "d: difference over the pooled SD; d_z: mean paired difference over its SD.",
+        "Calibration: none; every number is a prediction of the simulation."
+        if pace is None
+        else f"Calibration: the person's think time before each block, {pace['think_s']:g} s, "
+        f"fitted so that {pace['experiment']}'s {pace['condition']} mean session time is "
+        f"{pace['source']}'s {pace['target_s']:g} s (on its first {pace['participants']} "
+        "participants; pipeline/synthetic/pace.py): that mean is calibration, not evidence. "
+        "Every other number (the other conditions' times, task shares, conflicts) is a "
+        "prediction.",
     )
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
@@ -110,7 +133,7 @@ def power_table(
     """Monte Carlo power per experiment, measure and test at each n of the grid."""
     rng = np.random.default_rng(seed)
     rows, values = [], []
-    for experiment in DESCRIPTIVES:
+    for experiment in DESCRIPTIVE_TABLES:
         first, second = HRC_CONDITIONS[experiment]
         for measure in OBJECTIVE:
             wide = paired_values(measures, experiment, measure)

@@ -9,9 +9,32 @@ CLOSED_LOOP_FITS = {
 CLOSED_LOOP_LABEL = f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}"
 
 
+rule calibrate_pace:
+    input:
+        **CLOSED_LOOP_FITS,
+        reported=config["reported"],
+    output:
+        "results/closed_loop/pace.json",
+    params:
+        seed=SEED,
+        settings=json.dumps(config["closed_loop"], sort_keys=True),
+        grid=config["chapter4"]["grid_cell_m"],
+        substeps=config["chapter4"]["substeps"],
+        code=code("closed_loop_pace"),
+    conda:
+        ENV
+    log:
+        "logs/calibrate_pace.log",
+    shell:
+        "python -m pipeline calibrate-pace --settings {params.settings:q} --grid-cell-m {params.grid}"
+        " --substeps {params.substeps} --seed {params.seed} --policy-fit {input.policy}"
+        " --layer-fit {input.layer} --reported {input.reported} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
 rule closed_loop_sessions:
     input:
         **CLOSED_LOOP_FITS,
+        pace="results/closed_loop/pace.json",
     output:
         characters="results/closed_loop/sessions.csv",
         samples="results/closed_loop/samples.parquet",
@@ -29,7 +52,7 @@ rule closed_loop_sessions:
     shell:
         "python -m pipeline simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
         " --substeps {params.substeps}"
-        " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer}"
+        " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer} --pace {input.pace}"
         " --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
@@ -56,6 +79,7 @@ rule closed_loop_exhibits:
     input:
         sessions="results/closed_loop/sessions.csv",
         frames="results/closed_loop/frames.pkl",
+        pace="results/closed_loop/pace.json",
         reported=config["reported"],
     output:
         outputs_of(registry.of_rule("closed_loop_exhibits")),
@@ -71,7 +95,7 @@ rule closed_loop_exhibits:
         "logs/closed_loop_exhibits.log",
     shell:
         "python -m pipeline closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
-        " --reported {input.reported} --power {params.power:q}"
+        " --reported {input.reported} --pace {input.pace} --power {params.power:q}"
         " --alpha {params.alpha} --seed {params.seed} --data-label {params.label:q}"
         " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 

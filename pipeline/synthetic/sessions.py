@@ -69,6 +69,7 @@ class HumanSettings:
     adapt_step: float = 0.15  # added to that chance after each conflict
     notice_robot: float = 0.5  # chance of seeing which block the approaching robot goes for
     reset_s: float = 5.0  # the experimenter resets the blocks (not in the completion time)
+    think_s: float = 0.0  # mean pause before each decision (gamma, shape 4): calibrated
 
 
 @dataclass(frozen=True)
@@ -82,6 +83,27 @@ class SessionSettings:
     robot: RobotSettings = RobotSettings()
     wizard: WizardSettings = WizardSettings()
     motion: MotionSettings = MotionSettings()
+
+
+def session_settings(
+    section: Mapping, grid_cell_m: float, substeps: int = 1, think_s: float | None = None
+) -> SessionSettings:
+    """SessionSettings from the config's closed_loop section, the fits' grid and field steps
+    per sample, and the person's calibrated think time (None: the config's, else 0)."""
+    robot = dict(section["robot"])
+    robot["ready_xy"] = tuple(robot["ready_xy"])
+    human = {k: v for k, v in section["human"].items()}
+    if think_s is not None:
+        human["think_s"] = think_s
+    return SessionSettings(
+        participants=section["participants"],
+        grid_cell_m=grid_cell_m,
+        substeps=substeps,
+        human=HumanSettings(**human),
+        robot=RobotSettings(**robot),
+        wizard=WizardSettings(**section["wizard"]),
+        motion=MotionSettings(),
+    )
 
 
 @dataclass
@@ -167,7 +189,11 @@ class Participant:
         self.done = False
 
     def latency(self) -> float:
-        return float(self.rng.gamma(6.0, self.s.motion.latency_s / 6.0))
+        """The time before a decision: the hand's decision latency and the person's think
+        time (pipeline.synthetic.pace calibrates its mean to the thesis's session times)."""
+        latency = float(self.rng.gamma(6.0, self.s.motion.latency_s / 6.0))
+        think = self.s.human.think_s
+        return latency + (float(self.rng.gamma(4.0, think / 4.0)) if think > 0 else 0.0)
 
     def start(self, t: float) -> World:
         character = self.plan.characters[self.session][self.index]

@@ -111,7 +111,8 @@ def test_a_latin1_file_is_named_with_its_line_and_the_encodings_expected(tmp_pat
     text[3] = text[3].replace(text[3].split(",")[0], "exp1_é", 1)
     path = tmp_path / "latin1.csv"
     path.write_bytes("\n".join(text).encode("latin-1"))
-    with pytest.raises(InputError, match=r"latin1\.csv: line 4, byte \d+: .* is not UTF-8; expected"):
+    expected = r"latin1\.csv: line 4, byte \d+: .* is not UTF-8; expected"
+    with pytest.raises(InputError, match=expected):
         read_validated(path, HRC_CHARACTERS_SCHEMA)
 
 

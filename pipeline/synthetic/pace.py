@@ -1,0 +1,102 @@
+"""The one closed-loop setting fitted to the thesis: how long the simulated person takes per
+block (Chapter 5's sessions last about 10 s a block, Section 5.9; the simulator's hand alone
+places one every 2 s).
+
+The person's think time (`HumanSettings.think_s`, the mean of a gamma-distributed pause
+before each of the person's decisions) is set so that the calibration condition's mean
+session time equals the thesis's printed mean (config `closed_loop.calibration`: by default
+Experiment 1 without the negotiation layer, Table 5.2's 495.8 s). The sessions are simulated
+on a stated grid of think times, on the first participants of that experiment, with the run's
+seed; the calibrated value interpolates linearly between the two grid points whose times
+bracket the target. That one number is calibration, not evidence; every other closed-loop
+number (the other conditions' times, robot shares, conflicts, Experiment 2) is a prediction.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.measures.hrc import objective_measures
+from pipeline.synthetic.sessions import SessionSettings, simulate_sessions
+
+
+@dataclass(frozen=True)
+class PaceCalibration:
+    """What is calibrated and how (config closed_loop.calibration)."""
+
+    experiment: str
+    condition: str
+    participants: int
+    think_s: tuple[float, ...]
+
+
+def interpolate(grid: Sequence[float], times: Sequence[float], target: float) -> float:
+    """The think time whose session time is target, linear between the bracketing grid
+    points; ValueError when the times do not rise with the think time or miss the target."""
+    grid, times = np.asarray(grid, dtype=float), np.asarray(times, dtype=float)
+    if np.any(np.diff(grid) <= 0) or np.any(np.diff(times) <= 0):
+        raise ValueError(
+            f"session times {np.round(times, 1).tolist()} s at think times {grid.tolist()} s "
+            "do not rise with the think time; expected a rising grid of times"
+        )
+    if not times[0] <= target <= times[-1]:
+        raise ValueError(
+            f"the target {target} s lies outside the {times[0]:.1f}-{times[-1]:.1f} s the "
+            f"think times {grid.tolist()} s give; widen closed_loop.calibration.think_s"
+        )
+    return float(np.interp(target, times, grid))
+
+
+def mean_session_time(
+    settings: SessionSettings,
+    policy: Mapping[str, float],
+    layer: Mapping[str, float],
+    seed: int,
+    calibration: PaceCalibration,
+) -> Callable[[float], float]:
+    """think_s -> the calibration condition's mean session time (s) over its first
+    participants, each on its own seeded random stream, as the full run simulates them."""
+    first = [f"{calibration.experiment}_p{k + 1:02d}" for k in range(calibration.participants)]
+
+    def at(think_s: float) -> float:
+        human = dataclasses.replace(settings.human, think_s=float(think_s))
+        characters, _, _ = simulate_sessions(
+            dataclasses.replace(settings, human=human), policy, layer, seed, only=first
+        )
+        measures = objective_measures(characters)
+        chosen = measures[
+            (measures.condition == calibration.condition) & (measures.measure == "completion_time")
+        ]
+        return float(chosen.value.mean())
+
+    return at
+
+
+def calibrate(
+    session_time: Callable[[float], float], calibration: PaceCalibration, target_s: float
+) -> dict:
+    """The calibrated think time and the grid it came from (a JSON-ready record)."""
+    times = [session_time(t) for t in calibration.think_s]
+    think = interpolate(calibration.think_s, times, target_s)
+    return {
+        "think_s": round(think, 3),
+        "target_s": target_s,
+        "experiment": calibration.experiment,
+        "condition": calibration.condition,
+        "participants": calibration.participants,
+        "grid": [
+            {"think_s": float(t), "session_time_s": round(s, 3)}
+            for t, s in zip(calibration.think_s, times, strict=True)
+        ],
+    }
+
+
+def read_pace(path: Path | str) -> float:
+    """The calibrated think time of a calibrate-pace record."""
+    return float(json.loads(Path(path).read_text())["think_s"])
