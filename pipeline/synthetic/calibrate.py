@@ -45,18 +45,28 @@ def snap(x: np.ndarray, allowed: np.ndarray) -> np.ndarray:
 
 
 def calibrate(
-    x0: np.ndarray, allowed: np.ndarray, target: Target, max_moves: int = 5000
+    x0: np.ndarray,
+    allowed: np.ndarray,
+    target: Target,
+    max_moves: int = 5000,
+    closest: bool = False,
 ) -> np.ndarray:
     """Snap x0 to the lattice, then move one value a lattice step at a time until the
-    sample mean and SD round to the target (ddof=1). Raises if the window is unreachable."""
+    sample mean and SD round to the target (ddof=1). Raises if the window is unreachable,
+    unless `closest`: then the values nearest it that the search reached (a sample of n
+    whole counts cannot have every mean: 12 participants' conflicts give 0.667 or 0.75,
+    never Table 5.2's 0.73)."""
     allowed = np.unique(np.asarray(allowed, dtype=float))
     start = snap(np.asarray(x0, dtype=float), allowed)
     # Prefer values strictly inside the window, so they also print as the target; accept
     # the boundary only where the lattice leaves nothing else (e.g. 29 conflicts / 40).
     for slack in (0.98, 1 + 1e-9):
-        found = _search(start.copy(), allowed, target, slack, max_moves)
+        idx = start.copy()
+        found = _search(idx, allowed, target, slack, max_moves)
         if found is not None:
             return found
+    if closest:
+        return allowed[idx]  # where the last search stopped: no single step comes closer
     values = allowed[start]
     raise ValueError(
         f"could not reach mean {target.mean} +- {target.mean_tol} and SD {target.sd} +- "

@@ -31,6 +31,7 @@ from pipeline.precision import half_unit
 from pipeline.synthetic.calibrate import Target, calibrate, standardise
 
 TIME_STEP = 0.1  # seconds: the resolution completion times are written with
+THESIS_N = 40  # participants per experiment (Sections 5.5.1-5.5.2): every printed value reachable
 
 
 def _target(printed: tuple[str, str] | list[str]) -> Target:
@@ -154,10 +155,12 @@ def participant_summaries(
                 continue
             goal = _target(target)
             start = standardise(z[:, j], goal.mean, goal.sd)
-            try:
-                columns.append(calibrate(start, _allowed_values(measure), goal))
-            except ValueError as err:
-                raise ValueError(f"{measure}/{condition} with n={n}: {err}") from err
+            # At the thesis's n every printed mean and SD is reached; at another n some are
+            # not reachable by whole values, and the closest is taken (the ledger's
+            # by-construction rows then show the difference).
+            columns.append(
+                calibrate(start, _allowed_values(measure), goal, closest=n != THESIS_N)
+            )
         out[measure] = np.column_stack(columns)
     return out
 

@@ -6,7 +6,8 @@ condition with an attitude (Positive, Mixed, Neutral, Negative) drawn from assum
 because Tables 5.5 and 5.14 are not legible. Where the text pins the Q2-by-Q3 table
 (``Q2_by_Q3``: Experiment 2, Section 5.9) each Q2 group gets exactly its Q3 answers;
 elsewhere a participant's Q3 answer follows their Q2 answer with probability ``agreement``
-where the counts leave room (an assumption too).
+where the counts leave room (an assumption too). For another number of participants than the
+thesis's, the counts are rescaled to it and the cross-table is not pinned.
 """
 
 from __future__ import annotations
@@ -22,12 +23,18 @@ ATTITUDES = ("Positive", "Mixed", "Neutral", "Negative")
 
 
 def _answers(counts: Mapping[str, int], n: int) -> list[str]:
-    codes = [
-        code for code, k in counts.items() if code not in ("source", "table") for _ in range(k)
-    ]
-    if len(codes) != n:
-        raise ValueError(f"interview counts {dict(counts)} add up to {len(codes)}, not {n}")
-    return codes
+    """n answers with the printed counts; for another n than the thesis's, the counts
+    rescaled to n by largest remainder (the thesis's shares, as near as n allows)."""
+    printed = {code: k for code, k in counts.items() if code not in ("source", "table")}
+    total = sum(printed.values())
+    if total != n:
+        exact = {code: k * n / total for code, k in printed.items()}
+        whole = {code: int(np.floor(v)) for code, v in exact.items()}
+        by_remainder = sorted(exact, key=lambda code: whole[code] - exact[code])
+        for code in by_remainder[: n - sum(whole.values())]:
+            whole[code] += 1
+        printed = whole
+    return [code for code, k in printed.items() for _ in range(k)]
 
 
 def _follow(preferences: list[str], likeness: list[str], agreement: float, rng) -> list[str]:
@@ -68,7 +75,8 @@ def simulate_interviews(
         conditions = HRC_CONDITIONS[experiment]
         spec = targets[experiment]
         preferences = list(rng.permutation(_answers(spec["Q2"], n_participants)))
-        if "Q2_by_Q3" in spec:
+        pinned_n = sum(v for k, v in spec["Q2"].items() if k not in ("source", "table"))
+        if "Q2_by_Q3" in spec and n_participants == pinned_n:  # the text's cross-table
             likeness = _pinned(preferences, spec, rng)
         else:
             likeness = _follow(preferences, _answers(spec["Q3"], n_participants), agreement, rng)

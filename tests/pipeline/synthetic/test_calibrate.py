@@ -26,3 +26,14 @@ def test_calibrate_reports_unreachable_window():
     target = Target(mean=0.5, sd=3.0, mean_tol=0.005, sd_tol=0.005)
     with pytest.raises(ValueError, match="could not reach"):
         calibrate(np.zeros(10), np.array([0.0, 1.0]), target)
+
+
+def test_a_mean_no_whole_counts_give_is_approached_as_closely_as_they_allow():
+    # 12 participants' conflict counts sum to a whole number: 0.73 (Table 5.2) is no mean of them
+    target = Target(0.73, 0.78, 0.005, 0.005)
+    x0 = np.random.default_rng(3).normal(0.73, 0.78, 12)
+    with pytest.raises(ValueError, match="could not reach"):
+        calibrate(x0, np.arange(0.0, 10.0), target)
+    values = calibrate(x0, np.arange(0.0, 10.0), target, closest=True)
+    assert values.mean() in (8 / 12, 9 / 12)  # the two means either side of 0.73
+    assert np.all(values == np.round(values))

@@ -161,3 +161,16 @@ def test_a_cross_tabulation_must_have_the_reported_margins(targets):
     broken["exp2"]["Q2_by_Q3"]["wizard"] = {"wizard": 17, "negotiation": 3, "no_difference": 0}
     with pytest.raises(ValueError, match="not the Q3 counts"):
         simulate_interviews(broken, 40, 0.7, seed=8)
+
+
+@pytest.mark.parametrize("n", [4, 12, 20])
+def test_the_cohort_builds_at_other_even_sizes(targets, n):
+    characters, questionnaire = simulate_hrc(targets, n, 0.5, 1)
+    per_experiment = characters.groupby("experiment")["participant"].nunique()
+    assert per_experiment["exp1"] == per_experiment["exp2"] == n
+
+
+def test_interview_counts_scale_to_another_cohort_size(targets):
+    codes = simulate_interviews(targets["interviews"], 12, 0.8, 1)
+    q2 = codes[(codes.question == "Q2") & (codes.experiment == "exp1")].code.value_counts()
+    assert q2.to_dict() == {"negotiation": 9, "no_negotiation": 3}  # 30 and 10 of 40, as of 12
