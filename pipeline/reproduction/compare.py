@@ -14,7 +14,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import pandas as pd
 
-from pipeline.reproduction.match import agrees, tolerance
+from pipeline.reproduction.match import agrees, by_truncation, tolerance
 
 ALL_ROWS = "*"  # in by_construction_rows: every row of the table
 SETTING_COLUMNS = {"rope": "bayes.rope"}  # table columns that print a config value: its key
@@ -29,6 +29,7 @@ COLUMNS = [
     "difference",
     "tolerance",
     "verdict",
+    "truncated",
     "kind",
 ]
 
@@ -46,6 +47,7 @@ def compare(
     constructed = set(by_construction_rows)
     out = []
     for r in merged.itertuples(index=False):
+        cut = False
         readable = not pd.isna(r.value_x)
         recomputed = float(r.value_y) if not pd.isna(r.value_y) else np.nan
         reported_value = float(r.value_x) if readable else np.nan
@@ -61,7 +63,8 @@ def compare(
         else:
             bound = getattr(r, "bound", "")
             ok = agrees(reported_value, r.printed, r.column, bound, tol, recomputed)
-            verdict = "match" if ok else "differs"
+            cut = not ok and by_truncation(table, reported_value, tol, recomputed)
+            verdict = "match" if ok or cut else "differs"
         out.append(
             {
                 "table": table,
@@ -74,6 +77,7 @@ def compare(
                 "difference": difference,
                 "tolerance": tol,
                 "verdict": verdict,
+                "truncated": cut,
                 "kind": "setting"
                 if setting
                 else "by-construction"

@@ -30,7 +30,7 @@ from pipeline.reproduction.derived import (
     checks,
     word_checks,
 )
-from pipeline.reproduction.match import agrees, tolerance
+from pipeline.reproduction.match import TRUNCATED_TABLES, agrees, by_truncation, tolerance
 
 DZ_SOURCES = (
     ("5.1", "5.2", EXP1, ("robot_task_share", "completion_time", "conflicts")),
@@ -55,6 +55,7 @@ GRID_SUMMARIES = (
 # check whose method starts so (the design's df; a word's letters against its length).
 DESIGN_COLUMNS = ("df",)
 DESIGN_METHODS = ("design:", "letters of the word")
+TRUNCATION_NOTE = "; matches as truncated (the thesis cuts this table's digits)"
 INTERNAL_KINDS = ("derived", "design")  # kinds that judge the thesis's numbers by each other
 COLUMNS = [
     "table",
@@ -116,6 +117,7 @@ def derived_rows(reported: pd.DataFrame) -> pd.DataFrame:
         value, tol = known[check.target]
         r = meta.loc[check.target]
         matched = agrees(value, r.printed, check.target[2], r.bound, tol, low, high)
+        cut = not matched and by_truncation(check.target[0], value, tol, low, high)
         rows.append(
             {
                 "table": check.target[0],
@@ -126,12 +128,12 @@ def derived_rows(reported: pd.DataFrame) -> pd.DataFrame:
                 "reported": value,
                 "tolerance": tol,
                 "kind": "derived",
-                "method": check.method,
+                "method": check.method + (TRUNCATION_NOTE if cut else ""),
                 "recomputed": central,
                 "low": low,
                 "high": high,
                 "difference": central - value,
-                "verdict": "match" if matched else "differs",
+                "verdict": "match" if matched or cut else "differs",
             }
         )
     return pd.DataFrame(rows, columns=COLUMNS)
@@ -139,7 +141,13 @@ def derived_rows(reported: pd.DataFrame) -> pd.DataFrame:
 
 def data_rows(comparisons: pd.DataFrame) -> pd.DataFrame:
     """The per-table comparisons with the input data, in the ledger's columns."""
-    frame = comparisons.assign(method="recomputed from the input data", low=np.nan, high=np.nan)
+    truncated = comparisons.get("truncated", pd.Series(False, index=comparisons.index))
+    method = np.where(
+        truncated.fillna(False).astype(bool),
+        "recomputed from the input data" + TRUNCATION_NOTE,
+        "recomputed from the input data",
+    )
+    frame = comparisons.assign(method=method, low=np.nan, high=np.nan)
     return frame.reindex(columns=COLUMNS)
 
 
@@ -272,7 +280,9 @@ def markdown(ledger: pd.DataFrame, data_label: str, claims: pd.DataFrame | None 
         "printed beside the thesis's (no evidence, never a match); `none` = nothing "
         "recomputes it yet; `design` = fixed by the study's design alone (a df, a word's "
         "letters): it can contradict the thesis but is no evidence for it. A number "
-        "counts once per kind, as a match if any method of that kind matches.",
+        "counts once per kind, as a match if any method of that kind matches. Tables the "
+        "thesis prints by cutting digits, whose numbers match as truncated too (the method "
+        "says so): " + "; ".join(f"Table {t}: {why}" for t, why in TRUNCATED_TABLES.items()) + ".",
         "",
         *_claims_section(claims),
         "## Summary",
