@@ -3,8 +3,9 @@
 The rules call the package through the shell, so Snakemake cannot see which Python code a
 job runs. Each rule therefore passes, as a parameter, the fingerprint of the modules its
 command-line module imports (followed through the project's own packages) and of the data
-files those modules name (a template, a schema, the registry, the JB critical values: a
-file of the module's package folder whose name appears in one of the module's strings):
+files those modules name (a template, a schema, the JB critical values: a file of the
+module's package folder whose name appears in one of the module's strings; the registry is
+passed to the rules as parameters instead, PARAMETER_FILES):
 an edit to one of them changes the parameter and Snakemake's params trigger reruns the job;
 an edit anywhere else does not. Paths are hashed relative to the project root, so a moved
 checkout keeps its fingerprints.
@@ -22,6 +23,10 @@ from pathlib import Path
 
 PACKAGES = ("pipeline", "dnf_core", "analysis")
 NOT_CODE = {"rules", "envs", "__pycache__"}  # rule files are Snakemake's own business
+# Data the rules pass as parameters instead: each exhibit rule gets the registry entries it
+# builds (pipeline/workflow.py: registry_entries) and the report the whole file as an input,
+# so a caption edit reruns that exhibit's rule, not every step that imports the registry.
+PARAMETER_FILES = {"registry.yaml"}
 
 
 def _module_file(root: Path, module: str) -> Path | None:
@@ -89,7 +94,11 @@ def _named_data(path: Path) -> set[Path]:
         for node in ast.walk(ast.parse(path.read_text(), filename=str(path)))
         if isinstance(node, ast.Constant) and isinstance(node.value, str)
     ]
-    return {f for f in _package_data(path.parent) if any(f.name in s for s in strings)}
+    return {
+        f
+        for f in _package_data(path.parent)
+        if f.name not in PARAMETER_FILES and any(f.name in s for s in strings)
+    }
 
 
 def code_files(root: Path, module: str) -> list[str]:

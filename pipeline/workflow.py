@@ -33,6 +33,14 @@ def code(project: Path | str, cli_module: str) -> str:
     return fingerprint(project, f"pipeline.cli.{cli_module}")
 
 
+def registry_entries(*, rule: str | None = None, exhibit: str | None = None) -> str:
+    """The registry entries a rule's step builds (all of a rule's, or one exhibit's), as a
+    JSON parameter: an edit to them reruns that rule and no other, since registry.yaml is
+    in no code fingerprint (pipeline/codebase.py: PARAMETER_FILES)."""
+    entries = registry.of_rule(rule) if rule is not None else {exhibit: registry.entry(exhibit)}
+    return json.dumps(entries, sort_keys=True)
+
+
 def content_digest(files: Mapping[str, Iterable[str]]) -> str:
     """One SHA-256 over the bytes of a run's real input files (config key -> paths), a
     parameter of every job that reads their validated copies. Snakemake ignores a deleted

@@ -306,6 +306,29 @@ def test_a_comparison_edit_rerenders_the_network_tables_without_retraining(built
     assert not planned & {"ann_search", "fit_ann", "fit_policy", "fit_negotiation"}
 
 
+def test_a_caption_edit_reruns_that_exhibit_and_what_collects_it(built_checkout):
+    """The registry is the rules' parameters, not code: one word of Table 5.2's caption
+    reruns its table, the ledger that reads its comparison, the report and the manifest."""
+    path = built_checkout / "pipeline" / "registry.yaml"
+    text = path.read_text()
+    start = text.index("- id: table_5_2\n")
+    caption = text.index('caption: "', start) + len('caption: "')
+    path.write_text(text[:caption] + "Objective: " + text[caption:])
+    counts = job_counts(_in(built_checkout, "-n").stdout)
+    assert counts == {"table": 1, "ledger": 1, "report": 1, "manifest": 1, "all": 1, "total": 5}
+
+
+def test_a_chapter_4_caption_edit_does_not_refit(built_checkout):
+    path = built_checkout / "pipeline" / "registry.yaml"
+    text = path.read_text()
+    start = text.index("- id: fig_conflicts\n")
+    caption = text.index('caption: "', start) + len('caption: "')
+    path.write_text(text[:caption] + "Predicted conflicts: " + text[caption:])
+    planned = _planned(built_checkout)
+    assert "chapter4_tables" in planned
+    assert not planned & {"fit_policy", "fit_negotiation", "recover", "fit_ann", "table", "figure"}
+
+
 def test_a_moved_checkout_plans_nothing(built_checkout, tmp_path):
     moved = tmp_path / "elsewhere" / "b"
     moved.parent.mkdir()

@@ -63,6 +63,7 @@ rule ann_tables:
     output:
         outputs_of(registry.of_rule("ann_tables")),
     params:
+        registry=helpers.registry_entries(rule="ann_tables"),
         label=MOTION_LABEL,
         code=code("chapter4"),
     conda:

@@ -98,6 +98,7 @@ rule chapter4_tables:
     output:
         outputs_of(registry.of_rule("chapter4_tables")),
     params:
+        registry=helpers.registry_entries(rule="chapter4_tables"),
         label=MOTION_LABEL,
         dyadic=lambda wildcards, input: Path(input.dyadic[0]).parent,
         inputs=MOTION_DIGEST,
@@ -124,6 +125,7 @@ rule reference_tables:
     output:
         outputs_of(registry.of_rule("reference_tables")),
     params:
+        registry=helpers.registry_entries(rule="reference_tables"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=f"reference fits of the synthetic motion cohort (data/chapter4/reference_fits)",
         code=code("chapter4"),
@@ -151,6 +153,7 @@ rule reference_figures:
     output:
         outputs_of(registry.of_rule("reference_figures")),
     params:
+        registry=helpers.registry_entries(rule="reference_figures"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=MOTION_LABEL,
         individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
@@ -183,6 +186,7 @@ rule chapter4_figures:
     output:
         outputs_of(registry.of_rule("chapter4_figures")),
     params:
+        registry=helpers.registry_entries(rule="chapter4_figures"),
         label=MOTION_LABEL,
         individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
         dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
@@ -228,6 +232,7 @@ rule recovery_exhibits:
     output:
         outputs_of(registry.of_rule("recovery_exhibits")),
     params:
+        registry=helpers.registry_entries(rule="recovery_exhibits"),
         label=f"synthetic recovery cohorts, seed {SEED}",
         code=code("recovery_exhibits"),
     conda:

@@ -84,6 +84,7 @@ rule closed_loop_exhibits:
     output:
         outputs_of(registry.of_rule("closed_loop_exhibits")),
     params:
+        registry=helpers.registry_entries(rule="closed_loop_exhibits"),
         seed=SEED,
         power=json.dumps(config["closed_loop"]["power"], sort_keys=True),
         alpha=config["analysis"]["alpha"],
@@ -106,6 +107,7 @@ rule rope_sensitivity:
     output:
         outputs_of(registry.of_rule("rope_sensitivity")),
     params:
+        registry=helpers.registry_entries(rule="rope_sensitivity"),
         bayes=json.dumps(config["bayes"], sort_keys=True),
         label=CLOSED_LOOP_LABEL,
         code=code("closed_loop"),

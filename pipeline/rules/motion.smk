@@ -48,6 +48,7 @@ rule motion_summary:
     output:
         outputs_of(registry.of_rule("motion_summary")),
     params:
+        registry=helpers.registry_entries(rule="motion_summary"),
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
@@ -68,6 +69,7 @@ rule motion_figure:
         png="reports/figures/fig_motion_{condition}.png",
         pdf="reports/figures/fig_motion_{condition}.pdf",
     params:
+        registry=lambda w: helpers.registry_entries(exhibit=f"fig_motion_{w.condition}"),
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,

@@ -13,6 +13,7 @@ rule table:
         csv="reports/tables/{table}.csv",
         comparison="reports/comparison/{table}.csv",
     params:
+        registry=lambda w: helpers.registry_entries(exhibit=w.table),
         alpha=config["analysis"]["alpha"],
         options=lambda wildcards: json.dumps(
             registry.run_options(registry.entry(wildcards.table), config), sort_keys=True
@@ -41,6 +42,7 @@ rule figure:
         png="reports/figures/{figure}.png",
         pdf="reports/figures/{figure}.pdf",
     params:
+        registry=lambda w: helpers.registry_entries(exhibit=w.figure),
         label=exhibit_label,
         prefix=lambda wildcards: f"reports/figures/{wildcards.figure}",
         inputs=HRC_DIGEST,
@@ -85,6 +87,7 @@ rule report:
         exhibits=EXHIBIT_OUTPUTS,
         ledger="reports/ledger.csv",
         claims="reports/claims.csv",
+        registry="pipeline/registry.yaml",  # every caption and title on the page
         sources=[HRC_SOURCES, *MOTION_SOURCES],
         reference=[config["reported"], *([TARGETS] if TARGETS else [])],
     output:
