@@ -24,7 +24,7 @@ from pathlib import Path
 PACKAGES = ("pipeline", "dnf_core", "analysis")
 NOT_CODE = {"rules", "envs", "__pycache__"}  # rule files are Snakemake's own business
 # Data the rules pass as parameters instead: each exhibit rule gets the registry entries it
-# builds (pipeline/workflow.py: registry_entries) and the report the whole file as an input,
+# builds (pipeline/workflow.py: registry_entries), the report all of them,
 # so a caption edit reruns that exhibit's rule, not every step that imports the registry.
 PARAMETER_FILES = {"registry.yaml"}
 

@@ -34,10 +34,16 @@ def code(project: Path | str, cli_module: str) -> str:
 
 
 def registry_entries(*, rule: str | None = None, exhibit: str | None = None) -> str:
-    """The registry entries a rule's step builds (all of a rule's, or one exhibit's), as a
-    JSON parameter: an edit to them reruns that rule and no other, since registry.yaml is
-    in no code fingerprint (pipeline/codebase.py: PARAMETER_FILES)."""
-    entries = registry.of_rule(rule) if rule is not None else {exhibit: registry.entry(exhibit)}
+    """The registry entries a rule's step builds (all of a rule's, one exhibit's, or with
+    neither every entry: the report's), as a JSON parameter: an edit to them reruns that
+    rule and no other, since registry.yaml is in no code fingerprint
+    (pipeline/codebase.py: PARAMETER_FILES)."""
+    if rule is not None:
+        entries = registry.of_rule(rule)
+    elif exhibit is not None:
+        entries = {exhibit: registry.entry(exhibit)}
+    else:
+        entries = registry.tables() | registry.figures()
     return json.dumps(entries, sort_keys=True)
 
 

@@ -87,12 +87,12 @@ rule report:
         exhibits=EXHIBIT_OUTPUTS,
         ledger="reports/ledger.csv",
         claims="reports/claims.csv",
-        registry="pipeline/registry.yaml",  # every caption and title on the page
         sources=[HRC_SOURCES, *MOTION_SOURCES],
         reference=[config["reported"], *([TARGETS] if TARGETS else [])],
     output:
         "reports/report.html",
     params:
+        registry=helpers.registry_entries(),  # every caption and title on the page
         label=DATA_LABEL,
         config=json.dumps(config),  # the whole config, shown as the run's provenance
         inputs=HRC_DIGEST + MOTION_DIGEST,
