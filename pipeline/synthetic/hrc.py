@@ -158,9 +158,7 @@ def participant_summaries(
             # At the thesis's n every printed mean and SD is reached; at another n some are
             # not reachable by whole values, and the closest is taken (the ledger's
             # by-construction rows then show the difference).
-            columns.append(
-                calibrate(start, _allowed_values(measure), goal, closest=n != THESIS_N)
-            )
+            columns.append(calibrate(start, _allowed_values(measure), goal, closest=n != THESIS_N))
         out[measure] = np.column_stack(columns)
     return out
 
