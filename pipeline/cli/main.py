@@ -45,6 +45,7 @@ COMMANDS = {
     "ledger": "ledger",
     "report": "report",
     "summary": "report",
+    "check-report": "report",
     "manifest": "tools",
     "check-config": "tools",
     "exhibits": "tools",

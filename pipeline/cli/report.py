@@ -6,8 +6,10 @@ import argparse
 from pathlib import Path
 
 from pipeline.cli.arguments import json_value
+from pipeline.errors import InputError
 from pipeline.ingest.sources import read_sources, source_record
 from pipeline.io import write_text
+from pipeline.report.check import problems
 from pipeline.report.page import build
 from pipeline.report.summary import run_summary
 
@@ -28,6 +30,13 @@ def _report(args: argparse.Namespace) -> None:
         data_label=args.data_label,
     )
     write_text(args.out, page)
+
+
+def _check(args: argparse.Namespace) -> None:
+    found = problems(Path(args.page))
+    if found:
+        raise InputError(f"{args.page}: " + "; ".join(found))
+    print(f"{args.page}: every link resolves, every image decodes, claims and ledger first")
 
 
 def _summary(args: argparse.Namespace) -> None:
@@ -53,6 +62,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--data-label", required=True, help="data source named on the page")
     p.add_argument("--out", required=True, help="output reports/report.html")
     p.set_defaults(func=_report)
+
+    p = sub.add_parser(
+        "check-report", help="the report's links resolve, its images decode, claims come first"
+    )
+    p.add_argument("page", help="reports/report.html")
+    p.set_defaults(func=_check)
 
     p = sub.add_parser("summary", help="what a finished run built and what its ledger found")
     p.add_argument("--reports", default="reports", help="the reports directory (reports)")
