@@ -136,7 +136,9 @@ def table_4_5(
                     if value is not None:
                         column = "dnf" if label == "DNF" else label.split()[0].lower()
                         values.append((key, column, value))
-                row["Nearest block"] = "n/a" if nearest is None else percent(nearest, accuracy)
+                row["Nearest block, any colour"] = (
+                    "n/a" if nearest is None else percent(nearest, accuracy)
+                )
                 if nearest is not None:
                     values.append((key, "nearest_block", nearest))
                 rows.append(row)
@@ -147,7 +149,9 @@ def table_4_5(
         "replicates. The individual Colour condition's DNF is the Colour policy alone (Section "
         "4.5.2, fixed parameters, no fit): right when the block grasped next has the colour it "
         "selects, and after the last grasp when it selects none; the thesis reports 100 % for it. "
-        "Nearest block: the on-table block nearest the wrist, on the same samples as the networks. "
+        "Nearest block, any colour: the block nearest the wrist among every block on the table, "
+        "on the same samples as the networks (Table 4.1's baseline for Colour and Distance is "
+        "the nearest of the colour shortlist, the integrator's own blocks). "
         "Bold: the highest of the three models in the row, not a claim of significance.",
     )
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)

@@ -36,7 +36,7 @@ LAYER_LABELS = {
 }
 ROWS = {
     "model": "DNF model",
-    "nearest_block": "Baseline: block nearest the wrist",
+    "nearest_block": "Baseline: nearest of the model's blocks",
     "most_frequent_block": "Baseline: most frequent block",
 }
 SETS = {"train": "Training set", "test": "Test set"}
@@ -200,7 +200,9 @@ def table_4_1(fits: Fits, reported: pd.DataFrame, precision: Mapping[str, str]) 
         )
         + ". Colour and Distance is the policy integrator fed the colour policy's shortlist. "
         "STD: over participants (the thesis's); seed SD: over the replicates' means. Gain: "
-        "percentage points over the block nearest the wrist on the same samples. The accuracy "
+        "percentage points over the baseline on the same samples. Baseline: the block nearest "
+        "the wrist among those the model is fed (every block on the table for Distance, the "
+        "colour shortlist for Colour and Distance; Table 4.5's is among every block). The accuracy "
         "a model can reach is set by the data: on the synthetic cohort, by the simulator's "
         "adherence to the instructed rule (config synthetic.motion.adherence).",
         "Samples: 'block next' are the samples whose label is the block the participant "
@@ -345,7 +347,7 @@ def table_4_3(layers: Fits, reported: pd.DataFrame, precision: Mapping[str, str]
         ("Its fields, coupling off", "Test set", "uncoupled", "test"),
         ("Without Negotiation Layer", "Test set", "without", "test"),
         ("Without Negotiation Layer", "All data", "without", "all"),
-        ("Baseline: block nearest the wrist", "Test set", "nearest_block", "test"),
+        ("Baseline: nearest of the model's blocks", "Test set", "nearest_block", "test"),
     )
     rows, values = [], []
     for system, part_label, source, part in layout:
