@@ -57,6 +57,29 @@ def test_a_live_snakemake_keeps_its_lock_and_the_second_run_stops(project):
     assert calls[0].startswith("--unlock") and calls[1].startswith("--rerun-incomplete")
 
 
+def test_a_run_started_from_a_process_that_names_snakemake_is_not_stopped(project):
+    """make's shell and kill-and-resume carry SNAKEMAKE_BIN=.../snakemake in their command
+    lines; neither they nor a run named so are a live Snakemake to wait for."""
+    env = os.environ | {
+        "SNAKEMAKE_BIN": str(project / "bin" / "snakemake"),
+        "PYTHONPATH": str(ROOT),
+    }
+    outer = subprocess.run(
+        ["bash", "-c", f"exec -a snakemake bash {ROOT / 'scripts' / 'run-pipeline'} --cores 1 -n"],
+        cwd=project, env=env, capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert outer.returncode == 0, outer.stderr
+    shell = subprocess.Popen(
+        ["sh", "-c", f"sleep 60; echo SNAKEMAKE_BIN={project}/bin/snakemake"], cwd=project
+    )
+    try:
+        time.sleep(0.5)
+        assert run(project, "-n").returncode == 0  # a shell naming it is not Snakemake
+    finally:
+        shell.kill()
+        shell.wait()
+
+
 def test_a_broken_overlay_is_named_before_snakemake_runs(project):
     (project / "overlay.yaml").write_text("seed: 1\nseed: 2\n")
     result = run(project, "-n", "--configfile", "overlay.yaml")
