@@ -150,6 +150,18 @@ def _effect_sizes() -> list[Check]:
                     ),
                 )
             )
+    # The most precise source of a d: the F of its Appendix A table where one is printed
+    # (four to five digits, where Tables 5.2, 5.7 and 5.9 give two-decimal SDs).
+    d_tables = {"5.2": "5.1", "5.7": "5.6", "5.9": "5.8"}
+    for anova, (source, measure, _) in OBJECTIVE_ANOVA.items():
+        checks.append(
+            Check(
+                (d_tables[source], measure, "cohen_d"),
+                f"pooled-SD d from Table {anova}'s F",
+                ((anova, "Columns", "F"),),
+                lambda f: d_from_f(f, N_PER_CONDITION, N_PER_CONDITION),
+            )
+        )
     for measure, anova in EXP1_SUBJECTIVE_ANOVA.items():
         checks.append(
             Check(

@@ -161,3 +161,14 @@ def test_the_ledger_names_count_summaries_no_data_can_give():
     assert wizard["sample SD"] == "impossible (nearest 0.45, 0.6385)"
     assert wizard["population SD"] == "possible"
     assert table.loc[("5.2", "negotiation: 0.73, 0.78"), "sample SD"] == "possible"
+
+
+def test_each_d_is_also_judged_from_its_appendix_f():
+    """Appendix A's F pins a pooled d to four digits where the means' table gives two-decimal
+    SDs: d = sqrt(F (n1 + n2) / (n1 n2)), so Table A.1's F = 17.03 gives 0.9228, not 0.4234."""
+    reported = read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
+    rows = ledger.derived_rows(reported)
+    from_f = rows[rows.method == "pooled-SD d from Table A.1's F"]
+    assert list(zip(from_f.table, from_f.row, strict=True)) == [("5.1", "completion_time")]
+    assert from_f.recomputed.iloc[0] == pytest.approx(np.sqrt(17.03 * 80 / 1600))
+    assert from_f.verdict.iloc[0] == "differs"
