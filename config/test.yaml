@@ -22,7 +22,7 @@ chapter4:
 
 closed_loop:
   participants: 6
-  calibration: {participants: 4}
+  calibration: {participants: 2, think_s: [0, 12, 24]}  # a cheap grid that still brackets the target
   power: {resamples: 50}
 
 ann:
