@@ -44,10 +44,11 @@ claims:
     evidence: ["4.4|*/individual/test|*"]
   - id: ann-close-on-training
     section: "4.11"
-    words: "Despite the close performance of the RNN models to DNF models for the training data in some conditions ..."
+    words: "Despite the close performance of the RNN models to DNF models for the training data in some conditions, for the test data, DNF outperformed both RNN and MLP."
     checks:
-      - "4.4|mlp/individual/train|colour_distance > 4.1|model/train|colour_distance"
-    evidence: ["4.4|*/individual/train|*"]
+      - "4.4|lstm/individual/train|colour_distance < 4.1|model/train|colour_distance"
+      - "4.4|lstm/individual/test|colour_distance < 4.1|model/test|colour_distance"
+    evidence: ["4.4|*/individual/*|*"]
     note: "The MLP's printed training accuracy for Colour and Distance (92.23 %) is above the DNF's (86.7 %): on training data a network is not merely close but better there."
   - id: exp1-time
     section: "5.8.1, Table 5.2, Table A.1"
