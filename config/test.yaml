@@ -22,7 +22,7 @@ chapter4:
 
 closed_loop:
   participants: 6
-  calibration: {participants: 2, think_s: [0, 12, 24]}  # a cheap grid that still brackets the target
+  calibration: {participants: 2, think_s: [0, 12]}  # brackets the target (94 and 591 s a session)
   power: {resamples: 50}
 
 ann:
