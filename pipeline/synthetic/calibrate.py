@@ -118,3 +118,12 @@ def _best_move(
         if score < best:
             best, best_move = score, move
     return best_move
+
+
+def largest_remainder(exact: np.ndarray, n: int) -> np.ndarray:
+    """Whole numbers adding up to n nearest the shares `exact` (which add up to n): each
+    floored, the rest given one at a time to the largest remainders, ties in order."""
+    exact = np.asarray(exact, dtype=float)
+    whole = np.floor(exact).astype(int)
+    whole[np.argsort(-(exact - whole), kind="stable")[: n - whole.sum()]] += 1
+    return whole

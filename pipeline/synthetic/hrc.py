@@ -28,7 +28,7 @@ from pipeline.constants import (
     HRC_CONDITIONS,
 )
 from pipeline.precision import half_unit
-from pipeline.synthetic.calibrate import Target, calibrate, standardise
+from pipeline.synthetic.calibrate import Target, calibrate, largest_remainder, standardise
 
 TIME_STEP = 0.1  # seconds: the resolution completion times are written with
 THESIS_N = 40  # participants per experiment (Sections 5.5.1-5.5.2): every printed value reachable
@@ -115,10 +115,7 @@ def _pinned_counts(counts: Mapping[int, int], n: int, z: np.ndarray) -> np.ndarr
     participants in the rank order of z so the within-subject correlation survives."""
     levels = np.array(sorted(counts), dtype=float)
     freq = np.array([counts[k] for k in sorted(counts)], dtype=float)
-    exact = freq / freq.sum() * n
-    whole = np.floor(exact).astype(int)
-    whole[np.argsort(-(exact - whole))[: n - whole.sum()]] += 1
-    values = np.repeat(levels, whole)
+    values = np.repeat(levels, largest_remainder(freq / freq.sum() * n, n))
     out = np.empty(n)
     out[np.argsort(z)] = values
     return out

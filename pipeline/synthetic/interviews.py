@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.constants import CHARACTER_EXPERIMENTS, HRC_CONDITIONS
+from pipeline.synthetic.calibrate import largest_remainder
 
 ATTITUDES = ("Positive", "Mixed", "Neutral", "Negative")
 
@@ -28,12 +29,8 @@ def _answers(counts: Mapping[str, int], n: int) -> list[str]:
     printed = {code: k for code, k in counts.items() if code not in ("source", "table")}
     total = sum(printed.values())
     if total != n:
-        exact = {code: k * n / total for code, k in printed.items()}
-        whole = {code: int(np.floor(v)) for code, v in exact.items()}
-        by_remainder = sorted(exact, key=lambda code: whole[code] - exact[code])
-        for code in by_remainder[: n - sum(whole.values())]:
-            whole[code] += 1
-        printed = whole
+        shares = np.array(list(printed.values())) * n / total
+        printed = dict(zip(printed, largest_remainder(shares, n).tolist(), strict=True))
     return [code for code, k in printed.items() for _ in range(k)]
 
 
