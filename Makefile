@@ -25,8 +25,8 @@ reproduce: $(STAMP)  ## every table, the ledger and the report, on config/config
 	$(SNAKEMAKE) --configfile config/config.yaml
 	@$(BIN)/hrc-pipeline summary
 
-test: $(STAMP)  ## the test suite
-	$(BIN)/pytest -q
+test: $(STAMP)  ## the test suite, a file per worker on $(CORES) cores (pytest-xdist)
+	$(BIN)/pytest -q -n $(CORES) --dist loadfile
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
