@@ -16,7 +16,6 @@ import dataclasses
 import pickle
 import sys
 import time
-import zlib
 from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -29,6 +28,7 @@ from dnf_core import cmaes, genetic
 from dnf_core.genetic import stall_count
 from pipeline import progress
 from pipeline.io import atomic_path
+from pipeline.streams import sequence
 
 OPTIMISERS = {
     "ga": (genetic.GASettings, genetic.fit),
@@ -52,8 +52,7 @@ class Optimum:
 
 def fit_seed(base: int, fit_id: str, replicate: int) -> int:
     """The seed of one fit: spawned from the run's seed, the fit's id and its replicate."""
-    key = (zlib.crc32(fit_id.encode()), replicate)
-    return int(np.random.SeedSequence(base, spawn_key=key).generate_state(1)[0])
+    return int(sequence(base, fit_id, replicate).generate_state(1)[0])
 
 
 def optimiser_settings(profile: Mapping, seed: int, start, workers: int):
