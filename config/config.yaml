@@ -129,7 +129,9 @@ closed_loop:
   calibration: {experiment: exp1, condition: no_negotiation, participants: 10, think_s: [0, 8, 16]}
   robot: {ready_xy: [-0.25, 0.28], speed_m_s: 0.15, min_move_s: 1.0, grasp_s: 2.5, place_s: 2.0, wait_s: 1.0}
   wizard: {delay_s: 0.5, lapse: 0.05}
-  power: {resamples: 400, n_grid: [10, 20, 40, 80, 160]}
+  # Power for target effects: the thesis's differences, a smallest effect of interest (Cohen's d)
+  # and any differences given here in the measure's units, e.g. {exp1/conflicts: -2.0}.
+  power: {resamples: 400, n_grid: [10, 20, 40, 80, 160], smallest_d: 0.5, differences: {}}
 
 analysis:
   alpha: 0.05                          # Jarque-Bera significance level (MATLAB default)

@@ -220,18 +220,24 @@ tables:
     label: "Closed-loop sessions: effects"
     reported: "none"
     caption: "Effects of the closed-loop sessions (the fitted architecture as the robot) per experiment and objective measure, beside the thesis's: means, difference, Cohen's d and d_z, paired t and the thesis's ANOVA, and whether the direction agrees."
-  - id: table_closed_loop_power
+  - id: table_closed_loop_decisions
     chapter: "5"
     rule: closed_loop_exhibits
-    label: "Closed-loop sessions: power"
+    label: "Closed-loop sessions: where the robot's time goes"
     reported: "none"
-    caption: "Monte Carlo power of the Chapter 5 tests on the simulated population, at the thesis's n = 40 and beside it, and the n needed for 80% power."
+    caption: "Per experiment and condition: the share of steps the robot stands at the ready pose, how often the model names a block there, how often its field holds several peaks, and the blocks and conflicts per character."
+  - id: table_closed_loop_power
+    chapter: "5"
+    rule: closed_loop_power
+    label: "Power for target effects"
+    reported: "none"
+    caption: "Power of the Chapter 5 tests (the thesis's ANOVA and the paired t) to detect the thesis's differences, a smallest effect of interest and any effect the config gives, at each n, on the closed-loop sessions' spread and on the HRC input's: Monte Carlo, with statsmodels' analytic power in brackets."
   - id: table_rope_sensitivity
     chapter: "5"
     rule: rope_sensitivity
-    label: "Closed-loop sessions: ROPE sensitivity"
+    label: "ROPE sensitivity"
     reported: "none"
-    caption: "How the Bayesian 'similar' verdict of model vs wizard depends on the ROPE: the probability of a negligible difference at the configured ROPE, and the ROPE from which similarity is automatic for the sessions' spread."
+    caption: "How the Bayesian 'similar' verdict of model vs wizard depends on the ROPE: the probability of a negligible difference at the configured ROPE, and the ROPE from which similarity is automatic, on the closed-loop sessions' spread and on the HRC input's."
   - id: table_5_12
     chapter: "5"
     builder: conflict_counts
@@ -665,8 +671,8 @@ figures:
   - id: fig_rope_sensitivity
     chapter: "5"
     rule: rope_sensitivity
-    label: "Closed-loop sessions: ROPE sensitivity"
-    caption: "P(difference is negligible) of model vs wizard as the ROPE widens, per objective measure; dots: the configured ROPE; dashed: 0.95."
+    label: "ROPE sensitivity"
+    caption: "P(difference is negligible) of model vs wizard as the ROPE widens, per objective measure, on the closed-loop sessions' spread (left) and the HRC input's (right); dots: the configured ROPE; dashed: 0.95."
   - id: fig_session
     chapter: "5"
     rule: closed_loop_exhibits

@@ -269,6 +269,12 @@ def test_a_rope_change_reruns_only_the_bayesian_tables_and_what_collects_them(bu
     assert all(f"table={t}" in result.stdout for t in bayesian)
 
 
+def test_a_power_setting_reruns_the_power_table_not_the_sessions(built_checkout):
+    (built_checkout / "power.yaml").write_text("closed_loop:\n  power:\n    smallest_d: 0.3\n")
+    planned = _planned(built_checkout, "--configfile", "power.yaml")
+    assert planned == {"closed_loop_power", "ledger", "report", "manifest"}
+
+
 def test_a_report_code_edit_reruns_only_the_report(built_checkout):
     page = built_checkout / "pipeline" / "report" / "page.py"
     page.write_text(page.read_text().replace('"""The HTML report', '"""The  HTML report', 1))

@@ -1,43 +1,29 @@
-"""Exhibits of the closed-loop sessions: effects beside the thesis's, power, ROPE widths.
-
-- Effects: per experiment and objective measure, the sessions' means per condition, the
-  difference, Cohen's d (pooled SD) and d_z (paired), the paired t and the thesis's one-way
-  ANOVA p, beside the means the thesis prints (Tables 5.2, 5.7) and whether the direction
-  agrees (the thesis: the layer reduces conflicts and time; model and wizard similar).
-- Power: Monte Carlo power of each Chapter 5 test at the thesis's n = 40 and the smallest
-  n of a grid with 80 % power, by resampling participants (with replacement) from the
-  simulated population: how often the test rejects at alpha.
-- ROPE sensitivity: the Bayesian correlated t-test's probability of a negligible
-  difference (model vs wizard) as the ROPE widens, and the width from which "similar" is
-  automatic (P(ROPE) >= 0.95) for the spread the sessions show.
+"""The closed-loop sessions' effects beside the thesis's: per experiment and objective
+measure, the sessions' means per condition, the difference, Cohen's d (pooled SD) and d_z
+(paired), the paired t and the thesis's one-way ANOVA p, beside the means the thesis prints
+(Tables 5.2, 5.7) and whether the direction agrees. Power for target effects is in
+`pipeline.exhibits.power`, the ROPE sensitivity in `pipeline.exhibits.rope_sensitivity`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 
-import matplotlib
+import numpy as np
+import pandas as pd
+from scipy import stats
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from scipy import stats  # noqa: E402
-
-from analysis import anova1, cohens_d, cohens_dz  # noqa: E402
-from analysis.bayesian import correlated_ttest, normalise  # noqa: E402
-from pipeline.constants import (  # noqa: E402
+from analysis import anova1, cohens_d, cohens_dz
+from pipeline.constants import (
     CONDITION_LABELS,
     DESCRIPTIVE_TABLES,
     HRC_CONDITIONS,
     MEASURE_LABELS,
 )
-from pipeline.exhibits.chapter5 import normalisation_of  # noqa: E402
-from pipeline.exhibits.table import BuiltTable, long_values  # noqa: E402
-from pipeline.measures.hrc import paired_values  # noqa: E402
+from pipeline.exhibits.table import BuiltTable, long_values
+from pipeline.measures.hrc import paired_values
 
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
-SIMILAR = 0.95  # P(ROPE) from which the comparison reads "similar"
 
 
 def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> float:
@@ -45,6 +31,15 @@ def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> float
         (reported["table"] == table) & (reported["row"] == row) & (reported["column"] == column)
     ]
     return float(hit["value"].iloc[0]) if len(hit) and not pd.isna(hit["value"].iloc[0]) else np.nan
+
+
+def thesis_difference(reported: pd.DataFrame, experiment: str, measure: str) -> float:
+    """The thesis's first-minus-second difference of condition means (Tables 5.2, 5.7)."""
+    first, second = HRC_CONDITIONS[experiment]
+    table = DESCRIPTIVE_TABLES[experiment]
+    return _printed(reported, table, measure, f"{first}/mean") - _printed(
+        reported, table, measure, f"{second}/mean"
+    )
 
 
 def _sign(value: float) -> str:
@@ -65,10 +60,8 @@ def effects_table(
         for measure in OBJECTIVE:
             wide = paired_values(measures, experiment, measure)
             a, b = wide[first].to_numpy(), wide[second].to_numpy()
-            table = DESCRIPTIVE_TABLES[experiment]
-            thesis_a = _printed(reported, table, measure, f"{first}/mean")
-            thesis_b = _printed(reported, table, measure, f"{second}/mean")
-            diff, thesis_diff = a.mean() - b.mean(), thesis_a - thesis_b
+            diff = a.mean() - b.mean()
+            thesis_diff = thesis_difference(reported, experiment, measure)
             paired = stats.ttest_rel(a, b)
             anova_p = anova1({first: a, second: b}).p
             rows.append(
@@ -119,124 +112,51 @@ def effects_table(
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
 
 
-def _tests(a: np.ndarray, b: np.ndarray) -> dict[str, float]:
-    """p of the thesis's test (one-way ANOVA) and of the paired t for one sample."""
-    with np.errstate(all="ignore"):
-        paired = stats.ttest_rel(a, b).pvalue if np.any(a != b) else 1.0
-        anova = anova1({"a": a, "b": b}).p if np.ptp(np.r_[a, b]) > 0 else 1.0
-    return {"anova": float(anova), "paired t": float(np.nan_to_num(paired, nan=1.0))}
-
-
-def power_table(
-    measures: pd.DataFrame, n_grid: Sequence[int], resamples: int, alpha: float, seed: int
-) -> BuiltTable:
-    """Monte Carlo power per experiment, measure and test at each n of the grid."""
-    rng = np.random.default_rng(seed)
-    rows, values = [], []
-    for experiment in DESCRIPTIVE_TABLES:
-        first, second = HRC_CONDITIONS[experiment]
-        for measure in OBJECTIVE:
-            wide = paired_values(measures, experiment, measure)
-            pairs = wide[[first, second]].to_numpy()
-            power = {test: [] for test in ("anova", "paired t")}
-            for n in n_grid:
-                rejected = {test: 0 for test in power}
-                for _ in range(resamples):
-                    sample = pairs[rng.integers(len(pairs), size=n)]
-                    for test, p in _tests(sample[:, 0], sample[:, 1]).items():
-                        rejected[test] += p < alpha
-                for test in power:
-                    power[test].append(rejected[test] / resamples)
-            for test, curve in power.items():
-                enough = [n for n, p in zip(n_grid, curve, strict=True) if p >= 0.8]
-                at_40 = curve[list(n_grid).index(40)] if 40 in n_grid else np.nan
-                rows.append(
-                    {
-                        "Experiment": experiment,
-                        "Measure": MEASURE_LABELS[measure],
-                        "Test": test,
-                        **{
-                            f"power, n = {n}": f"{p:.2f}"
-                            for n, p in zip(n_grid, curve, strict=True)
-                        },
-                        "n for 80% power": str(enough[0]) if enough else f"> {max(n_grid)}",
-                    }
-                )
-                values.append((f"{experiment}/{measure}/{test}", "power_40", at_40))
-    notes = (
-        f"Share of {resamples} resamples (participants drawn with replacement from the "
-        f"simulated sessions) in which the test rejects at alpha = {alpha}; n participants, "
-        "each in both conditions. 'anova': the thesis's one-way ANOVA treating the conditions "
-        "as independent groups; 'paired t': the within-subject test the design calls for.",
-        "The population is the simulator's: the numbers say what this design can detect if "
-        "people and robot behave as simulated, not what the thesis's experiment could.",
+def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTable:
+    """Where the robot's time goes, per experiment and condition: the share of session
+    steps it stands at the ready pose, how often its decider names a block there (the
+    model's readout; the wizard's decisions are not logged per step), how often the model's
+    field holds several peaks, and the blocks and conflicts per character. It shows why a
+    robot that waits leaves the person most of the blocks."""
+    model = samples["model_without_layer"].where(
+        samples["condition"] == "no_negotiation", samples["model_with_layer"]
     )
-    return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
-
-
-def rope_curves(
-    measures: pd.DataFrame, widths: np.ndarray, bayes: Mapping
-) -> dict[str, np.ndarray]:
-    """P(ROPE) of the model-vs-wizard comparison (Experiment 2) per measure and width,
-    with the config's conventions (normalisation, runs)."""
-    out = {}
-    for measure in OBJECTIVE:
-        wide = paired_values(measures, "exp2", measure)
-        x, y = normalise(
-            wide["negotiation"].to_numpy(),
-            wide["wizard"].to_numpy(),
-            normalisation_of(measure, bayes["normalise"], bayes.get("normalise_measures")),
-            (bayes.get("divisor") or {}).get(measure),
-        )
-        out[measure] = np.array(
-            [correlated_ttest(x, y, rope=w, runs=bayes["runs"]).p_rope for w in widths]
-        )
-    return out
-
-
-def rope_table(curves: Mapping[str, np.ndarray], widths: np.ndarray, bayes: Mapping) -> BuiltTable:
     rows, values = [], []
-    for measure, p in curves.items():
-        automatic = widths[p >= SIMILAR]
-        rope = bayes["rope"][measure]
-        at_rope = float(np.interp(rope, widths, p))
+    for (experiment, condition), group in samples.assign(model=model).groupby(
+        ["experiment", "condition"], sort=False
+    ):
+        at_ready = group["robot_state"] == "ready"
+        built = characters[
+            (characters["experiment"] == experiment) & (characters["condition"] == condition)
+        ]
+        is_model = condition != "wizard"
+        picks = float((group.loc[at_ready, "model"] > 0).mean()) if is_model else np.nan
+        several = float((group["model"] < 0).mean()) if is_model else np.nan
+        robot_blocks = float(built["blocks_robot"].mean())
         rows.append(
             {
-                "Measure": MEASURE_LABELS[measure],
-                "ROPE used (config)": f"{rope:g}",
-                "P(negligible) at that ROPE": f"{at_rope:.3f}",
-                f"Smallest ROPE with P >= {SIMILAR}": f"{automatic[0]:.3g}"
-                if automatic.size
-                else f"> {widths[-1]:g}",
+                "Experiment": experiment,
+                "Condition": CONDITION_LABELS[experiment][condition],
+                "At the ready pose (share of steps)": f"{at_ready.mean():.3f}",
+                "Model names a block there": "-" if not is_model else f"{picks:.3f}",
+                "Model undecided (several peaks)": "-" if not is_model else f"{several:.3f}",
+                "Blocks by the robot per character": f"{robot_blocks:.2f}",
+                "Blocks per character": f"{built['blocks_total'].mean():.2f}",
+                "Conflicts per character": f"{built['conflicts'].mean():.3f}",
             }
         )
-        values.append(
-            (measure, "automatic_width", float(automatic[0]) if automatic.size else np.nan)
-        )
+        key = f"{experiment}/{condition}"
+        values += [
+            (key, "ready_share", float(at_ready.mean())),
+            (key, "picks_at_ready", picks),
+            (key, "robot_blocks", robot_blocks),
+        ]
     notes = (
-        "Bayesian correlated t-test (baycomp) of the wizard minus the model on the sessions' "
-        f"per-participant measures, normalised as the config's bayes section says "
-        f"({bayes['normalise']}, exceptions: {bayes.get('normalise_measures') or 'none'}). "
-        "From the smallest ROPE in the last column on, 'the "
-        "difference is negligible' follows from the spread alone: a ROPE that wide cannot "
-        "fail to call the two similar.",
+        "Steps: the architecture's samples (every 0.15 s) while a character is built. The "
+        "ready pose is where the robot waits for a decision (Section 5.2); a decision of no "
+        "block there is read again a second later. The model's readout is the Chapter 4 "
+        "one: the block under the one supra-threshold peak, no block, or undecided.",
+        "The wizard (Section 5.3 protocol) decides at the ready pose as soon as the robot is "
+        "there, so its robot hardly stands there; its decisions are not logged per step.",
     )
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
-
-
-def rope_figure(curves: Mapping[str, np.ndarray], widths: np.ndarray, bayes: Mapping) -> plt.Figure:
-    fig, ax = plt.subplots(figsize=(6.5, 4.0))
-    for (measure, p), colour in zip(
-        curves.items(), ("#0072BD", "#D95319", "#EDB120"), strict=False
-    ):
-        ax.plot(widths, p, color=colour, lw=1.8, label=MEASURE_LABELS[measure])
-        rope = bayes["rope"][measure]
-        ax.plot([rope], [np.interp(rope, widths, p)], "o", color=colour)
-    ax.axhline(SIMILAR, color="0.5", lw=0.8, ls="--")
-    ax.set(
-        xlabel="ROPE half-width (normalised units)",
-        ylabel="P(difference is negligible)",
-        ylim=(0, 1.02),
-    )
-    ax.legend(frameon=True, fontsize=8)
-    return fig

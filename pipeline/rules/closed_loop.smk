@@ -7,6 +7,10 @@ CLOSED_LOOP_FITS = {
 
 
 CLOSED_LOOP_LABEL = f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}"
+# What the simulation reads of closed_loop (not the power settings, which only the power step reads)
+SESSION_SETTINGS = json.dumps(
+    {k: v for k, v in config["closed_loop"].items() if k != "power"}, sort_keys=True
+)
 
 
 rule calibrate_pace:
@@ -17,7 +21,7 @@ rule calibrate_pace:
         "results/closed_loop/pace.json",
     params:
         seed=SEED,
-        settings=json.dumps(config["closed_loop"], sort_keys=True),
+        settings=SESSION_SETTINGS,
         grid=config["chapter4"]["grid_cell_m"],
         substeps=config["chapter4"]["substeps"],
         code=code("closed_loop_pace"),
@@ -41,10 +45,10 @@ rule closed_loop_sessions:
         frames="results/closed_loop/frames.pkl",
     params:
         seed=SEED,
-        settings=json.dumps(config["closed_loop"], sort_keys=True),
+        settings=SESSION_SETTINGS,
         grid=config["chapter4"]["grid_cell_m"],
         substeps=config["chapter4"]["substeps"],
-        code=code("closed_loop"),
+        code=code("closed_loop_sessions"),
     conda:
         ENV
     log:
@@ -65,7 +69,7 @@ if CLOSED_LOOP_HRC:
         output:
             HRC_CHARACTERS,
         params:
-            code=code("closed_loop"),
+            code=code("closed_loop_input"),
         conda:
             ENV
         log:
@@ -79,43 +83,70 @@ rule closed_loop_exhibits:
     input:
         sessions="results/closed_loop/sessions.csv",
         frames="results/closed_loop/frames.pkl",
+        samples="results/closed_loop/samples.parquet",
         pace="results/closed_loop/pace.json",
         reported=config["reported"],
     output:
         outputs_of(registry.of_rule("closed_loop_exhibits")),
     params:
         registry=helpers.registry_entries(rule="closed_loop_exhibits"),
-        seed=SEED,
-        power=json.dumps(config["closed_loop"]["power"], sort_keys=True),
-        alpha=config["analysis"]["alpha"],
         label=CLOSED_LOOP_LABEL,
-        code=code("closed_loop"),
+        code=code("closed_loop_exhibits"),
     conda:
         ENV
     log:
         "logs/closed_loop_exhibits.log",
     shell:
         "python -m pipeline closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
-        " --reported {input.reported} --pace {input.pace} --power {params.power:q}"
-        " --alpha {params.alpha} --seed {params.seed} --data-label {params.label:q}"
+        " --samples {input.samples} --reported {input.reported} --pace {input.pace} --data-label {params.label:q}"
         " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
+# Power and the ROPE sensitivity on two spreads: the sessions' and the HRC input's.
+SPREADS_LABEL = f"{CLOSED_LOOP_LABEL}; HRC input: {DATA_LABEL}"
+
+
+rule closed_loop_power:
+    input:
+        sessions="results/closed_loop/sessions.csv",
+        measures=DATASETS["measures"],
+        reported=config["reported"],
+    output:
+        outputs_of(registry.of_rule("closed_loop_power")),
+    params:
+        registry=helpers.registry_entries(rule="closed_loop_power"),
+        seed=SEED,
+        power=json.dumps(config["closed_loop"]["power"], sort_keys=True),
+        alpha=config["analysis"]["alpha"],
+        label=SPREADS_LABEL,
+        code=code("closed_loop_power"),
+    conda:
+        ENV
+    log:
+        "logs/closed_loop_power.log",
+    shell:
+        "python -m pipeline closed-loop-power --sessions {input.sessions} --measures {input.measures}"
+        " --reported {input.reported} --power {params.power:q} --alpha {params.alpha}"
+        " --seed {params.seed} --data-label {params.label:q} --tables-dir reports/tables"
+        " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule rope_sensitivity:
     input:
         sessions="results/closed_loop/sessions.csv",
+        measures=DATASETS["measures"],
     output:
         outputs_of(registry.of_rule("rope_sensitivity")),
     params:
         registry=helpers.registry_entries(rule="rope_sensitivity"),
         bayes=json.dumps(config["bayes"], sort_keys=True),
-        label=CLOSED_LOOP_LABEL,
-        code=code("closed_loop"),
+        label=SPREADS_LABEL,
+        code=code("rope_sensitivity"),
     conda:
         ENV
     log:
         "logs/rope_sensitivity.log",
     shell:
-        "python -m pipeline rope-sensitivity --sessions {input.sessions} --bayes {params.bayes:q}"
-        " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
-        " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+        "python -m pipeline rope-sensitivity --sessions {input.sessions} --measures {input.measures}"
+        " --bayes {params.bayes:q} --data-label {params.label:q} --tables-dir reports/tables"
+        " --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

@@ -1,0 +1,53 @@
+"""Step: the closed-loop sessions' effects beside the thesis's, where the robot's time
+goes, and one session drawn."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pickle
+from pathlib import Path
+
+import pandas as pd
+
+from pipeline.exhibits.closed_loop import decisions_table, effects_table
+from pipeline.exhibits.figure_files import save_figure
+from pipeline.exhibits.render import write_table
+from pipeline.exhibits.session_figures import animate_session, busiest_moment, session_snapshot
+from pipeline.measures.hrc import objective_measures
+from pipeline.reproduction.compare import read_reported
+
+
+def _exhibits(args: argparse.Namespace) -> None:
+    characters = pd.read_csv(args.sessions, dtype={"character": str})
+    measures = objective_measures(characters)
+    reported = read_reported(args.reported)
+    tables, figures = Path(args.tables_dir), Path(args.figures_dir)
+    label = args.data_label
+    pace = json.loads(Path(args.pace).read_text())
+    effects = effects_table(measures, reported, pace)
+    write_table("table_closed_loop_effects", effects, label, tables / "table_closed_loop_effects")
+    decisions = decisions_table(pd.read_parquet(args.samples), characters)
+    out = tables / "table_closed_loop_decisions"
+    write_table("table_closed_loop_decisions", decisions, label, out)
+    frames = pickle.loads(Path(args.frames).read_bytes())
+    k = busiest_moment(frames)
+    detail = (
+        f"Participant {frames['participant']}, character {frames['character']} "
+        f"({frames['condition']}), t = {frames['t'][k]:.1f} s."
+    )
+    save_figure(session_snapshot(frames, k), "fig_session", label, figures / "fig_session", detail)
+    animate_session(frames, figures / "anim_session.gif")
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("closed-loop-exhibits", help="the sessions' effects and one session")
+    p.add_argument("--sessions", required=True, help="the sessions' hrc_characters rows")
+    p.add_argument("--frames", required=True, help="the recorded character (pickle)")
+    p.add_argument("--samples", required=True, help="the sessions' steps (Parquet)")
+    p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
+    p.add_argument("--pace", required=True, help="the pace calibration record (JSON)")
+    p.add_argument("--data-label", required=True)
+    p.add_argument("--tables-dir", required=True)
+    p.add_argument("--figures-dir", required=True)
+    p.set_defaults(func=_exhibits)

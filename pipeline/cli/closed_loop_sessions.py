@@ -1,0 +1,46 @@
+"""Step: the closed-loop HRC sessions, simulated with the fitted architecture as the robot."""
+
+from __future__ import annotations
+
+import argparse
+import pickle
+
+from pipeline.chapter4.result import FitResult
+from pipeline.cli.arguments import json_value
+from pipeline.ingest.motion import write_parquet
+from pipeline.io import atomic_path, write_csv
+from pipeline.synthetic.pace import read_pace
+from pipeline.synthetic.sessions import session_settings, simulate_sessions
+
+
+def _simulate(args: argparse.Namespace) -> None:
+    settings = session_settings(
+        args.settings, args.grid_cell_m, args.substeps, read_pace(args.pace)
+    )
+    policy, layer = FitResult.read(args.policy_fit), FitResult.read(args.layer_fit)
+    if layer.policy != policy.parameters:
+        raise ValueError(f"{args.layer_fit} rides on another policy than {args.policy_fit}")
+    characters, samples, frames = simulate_sessions(
+        settings, policy.parameters, layer.parameters, args.seed
+    )
+    write_csv(args.characters, characters)
+    write_parquet(args.samples, samples)
+    with atomic_path(args.frames) as tmp:
+        tmp.write_bytes(pickle.dumps(frames))
+
+
+def add_commands(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("simulate-sessions", help="closed-loop HRC sessions, the model as the robot")
+    p.add_argument("--settings", type=json_value, required=True, help="JSON: config closed_loop")
+    p.add_argument("--grid-cell-m", type=float, required=True, help="the fits' field cell (m)")
+    p.add_argument(
+        "--substeps", type=int, default=1, help="field steps per step, as the fits' (chapter4)"
+    )
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--policy-fit", required=True, help="the integrator's fit JSON")
+    p.add_argument("--layer-fit", required=True, help="the negotiation layer's fit JSON")
+    p.add_argument("--pace", required=True, help="the calibrated think time (JSON, calibrate-pace)")
+    p.add_argument("--characters", required=True, help="output: rows of hrc_characters (CSV)")
+    p.add_argument("--samples", required=True, help="output: positions and decisions (Parquet)")
+    p.add_argument("--frames", required=True, help="output: one character's fields (pickle)")
+    p.set_defaults(func=_simulate)
