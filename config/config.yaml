@@ -33,6 +33,9 @@ synthetic:
 motion:
   rate_hz: 100                         # Section 4.1: the motion logs' sampling rate (checked)
   downsample: 15                       # Section 4.1: samples kept for fitting, 1 in 15
+  # A wrist track (participant and trial) lost for more than `warn` of its samples is named in
+  # the report; for more than `reject`, the logs are refused (pipeline/ingest/motion_checks.py).
+  lost_share: {warn: 0.1, reject: 0.5}
 
 # Chapter 4 model fits (Sections 4.5-4.8). A profile names the optimiser and its budget:
 # "quick" (the default and CI's) IPOP-CMA-ES from the search box's centre, restarting with a

@@ -272,7 +272,7 @@ def test_a_rope_change_reruns_only_the_bayesian_tables_and_what_collects_them(bu
 def test_a_power_setting_reruns_the_power_table_not_the_sessions(built_checkout):
     (built_checkout / "power.yaml").write_text("closed_loop:\n  power:\n    smallest_d: 0.3\n")
     planned = _planned(built_checkout, "--configfile", "power.yaml")
-    assert planned == {"closed_loop_power", "ledger", "report", "manifest"}
+    assert planned == {"closed_loop_power", "report", "manifest"}
 
 
 def test_a_report_code_edit_reruns_only_the_report(built_checkout):

@@ -21,12 +21,25 @@ DATA_KINDS = (*SIMULATED, "real")
 KINDS = (*DATA_KINDS, "reference")
 
 
-def source_record(role: str, path: Path | str, kind: str, rows: int | None) -> dict:
+def source_record(
+    role: str,
+    path: Path | str,
+    kind: str,
+    rows: int | None,
+    warnings: Iterable[str] = (),
+) -> dict:
     """One input's entry: what it is, where it was read, its SHA-256, real or simulated,
-    and its data rows (None for a reference file)."""
+    its data rows (None for a reference file) and what validation accepted but warns of."""
     if kind not in KINDS:
         raise ValueError(f"source kind {kind!r}; expected one of {KINDS}")
-    return {"role": role, "path": str(path), "sha256": sha256(path), "kind": kind, "rows": rows}
+    return {
+        "role": role,
+        "path": str(path),
+        "sha256": sha256(path),
+        "kind": kind,
+        "rows": rows,
+        "warnings": list(warnings),
+    }
 
 
 def write_sources(path: Path | str, records: Iterable[Mapping]) -> None:
@@ -45,6 +58,11 @@ def write_typed_copies(out: Path, tables: Mapping, records: Iterable[Mapping]) -
 def read_sources(paths: Iterable[Path | str]) -> list[dict]:
     """Every record of the given files, in order."""
     return [record for p in paths for record in json.loads(Path(p).read_text())]
+
+
+def input_warnings(records: Iterable[Mapping]) -> list[str]:
+    """'<path>: <warning>' for every warning of every record (older records have none)."""
+    return [f"{r['path']}: {w}" for r in records for w in r.get("warnings", [])]
 
 
 def simulated_roles(records: Iterable[Mapping]) -> list[str]:

@@ -20,7 +20,7 @@ import yaml
 
 from pipeline import registry
 from pipeline.exhibits.render import caption
-from pipeline.ingest.sources import simulated_roles
+from pipeline.ingest.sources import input_warnings, simulated_roles
 from pipeline.reproduction import claims as claims_module
 from pipeline.reproduction import ledger as ledger_module
 
@@ -230,7 +230,9 @@ def build(
         "commit": _commit(Path.cwd()),
         "config": html.escape(yaml.safe_dump(config, sort_keys=False)),
         "inputs": _html_table(
-            pd.DataFrame(sources, columns=["role", "path", "kind", "rows", "sha256"])
+            pd.DataFrame(sources, columns=["role", "path", "kind", "rows", "sha256"]).assign(
+                warnings=["; ".join(r.get("warnings", [])) for r in sources]
+            )
         ),
         "packages": _html_table(
             pd.DataFrame({"package": PACKAGES, "version": [metadata.version(p) for p in PACKAGES]})
@@ -245,6 +247,7 @@ def build(
         title="A Novel Decision-Making Architecture for Human-Robot Collaboration",
         data_label=html.escape(data_label),
         simulated=simulated_roles(sources),
+        input_warnings=[html.escape(w) for w in input_warnings(sources)],
         chapters=chapters,
         claims=_claims_html(claims, exhibit_anchors()),
         claim_counts=_html_table(claims_module.counts(claims)),

@@ -38,6 +38,7 @@ rule validate_motion:
     params:
         logs=lambda wildcards: RAW_MOTION_DIRS[wildcards.experiment],
         rate=config["motion"]["rate_hz"],
+        lost=json.dumps(config["motion"]["lost_share"], sort_keys=True),
         kind=MOTION_KIND,
         inputs=MOTION_DIGEST,
         code=code("motion_inputs"),
@@ -47,5 +48,5 @@ rule validate_motion:
         "logs/validate_motion_{experiment}.log",
     shell:
         "python -m pipeline validate-motion --experiment {wildcards.experiment}"
-        " --logs {params.logs:q} --rate-hz {params.rate} --kind {params.kind}"
+        " --logs {params.logs:q} --rate-hz {params.rate} --lost-share {params.lost:q} --kind {params.kind}"
         " --out-dir results/inputs/motion/{wildcards.experiment} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
