@@ -25,7 +25,7 @@ def _exhibits(args: argparse.Namespace) -> None:
     tables, figures = Path(args.tables_dir), Path(args.figures_dir)
     label = args.data_label
     pace = json.loads(Path(args.pace).read_text())
-    effects = effects_table(measures, reported, pace)
+    effects = effects_table(measures, reported, args.alpha, pace)
     write_table("table_closed_loop_effects", effects, label, tables / "table_closed_loop_effects")
     decisions = decisions_table(pd.read_parquet(args.samples), characters)
     out = tables / "table_closed_loop_decisions"
@@ -47,6 +47,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--samples", required=True, help="the sessions' steps (Parquet)")
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")
     p.add_argument("--pace", required=True, help="the pace calibration record (JSON)")
+    p.add_argument("--alpha", type=float, required=True, help="significance level (config)")
     p.add_argument("--data-label", required=True)
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--figures-dir", required=True)

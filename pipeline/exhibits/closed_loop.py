@@ -14,6 +14,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis import anova1, cohens_d, cohens_dz
+from pipeline import registry
 from pipeline.constants import (
     CONDITION_LABELS,
     DESCRIPTIVE_TABLES,
@@ -21,6 +22,7 @@ from pipeline.constants import (
     MEASURE_LABELS,
 )
 from pipeline.exhibits.table import BuiltTable, long_values
+from pipeline.findings import finding
 from pipeline.measures.hrc import paired_values
 
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
@@ -42,17 +44,27 @@ def thesis_difference(reported: pd.DataFrame, experiment: str, measure: str) -> 
     )
 
 
-def _sign(value: float) -> str:
-    return "-" if not np.isfinite(value) else ("lower" if value < 0 else "higher")
+def thesis_anova_p(reported: pd.DataFrame) -> dict[tuple[str, str], tuple[str, float]]:
+    """(experiment, measure) -> (Appendix A table, its printed ANOVA p) for the objective
+    measures' one-way ANOVA tables of the registry (NaN where the thesis's p is illegible)."""
+    out = {}
+    for entry in registry.tables().values():
+        if entry.get("builder") == "anova" and len(entry.get("measures", [])) == 1:
+            table = entry["reported"]
+            key = (entry["experiment"], entry["measures"][0])
+            out[key] = (table, _printed(reported, table, "Columns", "p"))
+    return out
 
 
 def effects_table(
-    measures: pd.DataFrame, reported: pd.DataFrame, pace: Mapping | None = None
+    measures: pd.DataFrame, reported: pd.DataFrame, alpha: float, pace: Mapping | None = None
 ) -> BuiltTable:
-    """Rows: experiment x measure; closed-loop effects beside the thesis's means. `pace` is
-    the calibration record (pipeline.synthetic.pace): the one mean fitted to the thesis is
-    marked so in the Kind column, every other number is a prediction."""
+    """Rows: experiment x measure; closed-loop effects beside the thesis's: the difference
+    with its 95 % CI over participants, and each side's finding at alpha by the thesis's
+    ANOVA. `pace` is the calibration record (pipeline.synthetic.pace): the one mean fitted
+    to the thesis is marked so in the Kind column, every other number is a prediction."""
     calibrated = None if pace is None else (pace["experiment"], pace["condition"])
+    printed_p = thesis_anova_p(reported)
     rows, values = [], []
     for experiment in DESCRIPTIVE_TABLES:
         first, second = HRC_CONDITIONS[experiment]
@@ -63,7 +75,11 @@ def effects_table(
             diff = a.mean() - b.mean()
             thesis_diff = thesis_difference(reported, experiment, measure)
             paired = stats.ttest_rel(a, b)
+            low, high = paired.confidence_interval(0.95)
             anova_p = anova1({first: a, second: b}).p
+            source, thesis_p = printed_p.get((experiment, measure), ("-", np.nan))
+            thesis_finding = finding(thesis_diff, thesis_p, alpha)
+            sessions_finding = finding(diff, anova_p, alpha)
             rows.append(
                 {
                     "Experiment": experiment,
@@ -71,16 +87,20 @@ def effects_table(
                     f"Sessions: {labels[first]}": f"{a.mean():.3f}",
                     "Sessions: other": f"{b.mean():.3f} ({labels[second]})",
                     "Difference": f"{diff:+.3f}",
+                    "95% CI (paired t)": f"[{low:+.3f}, {high:+.3f}]",
                     "d (pooled)": f"{cohens_d(a, b).value:+.3f}",
                     "d_z (paired)": f"{cohens_dz(a, b).value:+.3f}",
                     "p (paired t)": f"{paired.pvalue:.3g}",
                     "p (ANOVA, as the thesis)": f"{anova_p:.3g}",
                     "Thesis difference": f"{thesis_diff:+.3f}" if np.isfinite(thesis_diff) else "-",
-                    "Same direction": (
-                        "-"
-                        if not np.isfinite(thesis_diff)
-                        else ("yes" if _sign(diff) == _sign(thesis_diff) else "no")
-                    ),
+                    "Thesis ANOVA p": f"{thesis_p:.3g} ({source})"
+                    if np.isfinite(thesis_p)
+                    else f"illegible ({source})",
+                    "Thesis finding": thesis_finding,
+                    "Sessions finding": sessions_finding,
+                    "Agrees": "-"
+                    if thesis_finding == "-"
+                    else ("yes" if thesis_finding == sessions_finding else "no"),
                     "Kind": (
                         f"prediction; the {labels[calibrated[1]]} mean is calibration"
                         if measure == "completion_time"
@@ -99,7 +119,14 @@ def effects_table(
         "robot (Experiment 1: with vs without the negotiation layer; Experiment 2: with it vs "
         "the wizard). Difference: the first condition minus the other, per-participant "
         "measures (Section 5.6). Thesis difference: from the means of Tables 5.2 and 5.7.",
-        "d: difference over the pooled SD; d_z: mean paired difference over its SD.",
+        "d: difference over the pooled SD; d_z: mean paired difference over its SD. 95% CI: "
+        "of the mean paired difference over the participants (paired t).",
+        f"Findings at alpha = {alpha:g}, by the thesis's one-way ANOVA: 'lower' or 'higher' "
+        "(the first condition against the other) where p < alpha, else 'no difference'; the "
+        "thesis's from its Appendix A p, '-' where that p is illegible (the claims table "
+        "takes the finding from the thesis's text there). Agrees: the two findings are the "
+        "same; a difference in the same direction that one side finds significant and the "
+        "other does not is a disagreement.",
         "Calibration: none; every number is a prediction of the simulation."
         if pace is None
         else f"Calibration: the person's think time before each block, {pace['think_s']:g} s, "

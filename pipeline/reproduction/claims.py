@@ -40,6 +40,7 @@ import pandas as pd
 import yaml
 
 from pipeline.constants import MEASURE_LABELS
+from pipeline.findings import FINDINGS, finding
 from pipeline.reproduction.match import tolerance
 
 CONTRADICTED = "contradicted by the thesis's own numbers"
@@ -58,7 +59,6 @@ VERDICTS = (
     HOLDS,
     NEEDS_DATA,
 )
-FINDINGS = ("lower", "higher", "no difference")
 OPERATORS = {
     "<=": operator.le,
     ">=": operator.ge,
@@ -239,8 +239,7 @@ def simulation_finding(effects: pd.DataFrame, experiment: str, measure: str, alp
         return None
     difference = float(row["Difference"].iloc[0])
     p = float(row["p (ANOVA, as the thesis)"].iloc[0])
-    finding = "no difference" if p >= alpha else ("lower" if difference < 0 else "higher")
-    return finding, difference, p
+    return finding(difference, p, alpha), difference, p
 
 
 def _name(cell: tuple[str, str, str]) -> str:

@@ -90,6 +90,7 @@ rule closed_loop_exhibits:
         outputs_of(registry.of_rule("closed_loop_exhibits")),
     params:
         registry=helpers.registry_entries(rule="closed_loop_exhibits"),
+        alpha=config["analysis"]["alpha"],
         label=CLOSED_LOOP_LABEL,
         code=code("closed_loop_exhibits"),
     conda:
@@ -98,7 +99,7 @@ rule closed_loop_exhibits:
         "logs/closed_loop_exhibits.log",
     shell:
         "python -m pipeline closed-loop-exhibits --sessions {input.sessions} --frames {input.frames}"
-        " --samples {input.samples} --reported {input.reported} --pace {input.pace} --data-label {params.label:q}"
+        " --samples {input.samples} --reported {input.reported} --pace {input.pace} --alpha {params.alpha} --data-label {params.label:q}"
         " --tables-dir reports/tables --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
