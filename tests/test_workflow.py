@@ -289,6 +289,24 @@ def test_an_analysis_edit_reruns_the_tables_not_the_fits(built_checkout):
     assert not planned & {"fit_policy", "fit_negotiation", "synthetic_motion", "synthetic_hrc"}
 
 
+def test_a_layer_edit_refits_the_layers_not_the_policies_or_the_motion_logs(built_checkout):
+    module = built_checkout / "dnf_core" / "negotiation.py"
+    module.write_text(module.read_text() + "\n")
+    planned = _planned(built_checkout)
+    assert {"fit_negotiation", "closed_loop_sessions", "chapter4_tables"} <= planned
+    assert not planned & {
+        "fit_policy", "score_colour", "synthetic_motion", "validate_motion", "motion_fit_input",
+    }  # fmt: skip
+
+
+def test_a_fit_input_edit_leaves_the_motion_logs_and_their_validation(built_checkout):
+    module = built_checkout / "pipeline" / "measures" / "motion.py"
+    module.write_text(module.read_text() + "\n")
+    planned = _planned(built_checkout)
+    assert {"motion_fit_input", "fit_policy"} <= planned
+    assert not planned & {"synthetic_motion", "validate_motion"}
+
+
 def test_a_label_edit_of_chapters_5_6_reruns_their_tables_not_the_motion_logs_or_fits(
     built_checkout,
 ):

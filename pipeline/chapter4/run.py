@@ -1,15 +1,15 @@
 """One Chapter 4 fit from start to result: scenes, split, optimiser, scores.
 
-The fit steps of the command line call `fit_individual` (a policy model, Table 4.1) and
-`fit_negotiation_layer` (the layer on top of an individual model, Table 4.3); each returns
-a `FitResult` and the per-sample predictions. Replicate k of a fit is the same fit with
-the k-th seed spawned for it (`optimise.fit_seed`); the split is the run's, so replicates
-differ by the optimiser's draws only.
+The policy fit step calls `fit_individual` (a policy model, Table 4.1); the layer's step
+calls `pipeline.chapter4.layer_fit` (the layer on top of an individual model, Table 4.3),
+which builds on this module. Each returns a `FitResult` and the per-sample predictions.
+Replicate k of a fit is the same fit with the k-th seed spawned for it
+(`optimise.fit_seed`); the split is the run's, so replicates differ by the optimiser's
+draws only.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,35 +17,22 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from dnf_core.negotiation import (
-    NEGOTIATION_PARAMETERS,
-    as_policy,
-    layer_error,
-    replay_layer,
-    without_coupling,
-)
 from dnf_core.policies import PARAMETERS, Scenes, replay, replay_error
-from pipeline.chapter4 import conflicts
 from pipeline.chapter4.fit import (
     accuracy_summary,
     as_params,
     box,
-    dyad_interaction,
     most_frequent_block,
     nearest_block,
-    negotiation_training,
-    per_group_accuracy,
     split_groups,
-    trial_rows,
 )
 from pipeline.chapter4.optimise import Optimum, fit_seed, minimise
 from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.scenes import TrialIndex, load_scenes
-from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
+from pipeline.motion_study import INDIVIDUAL_MODELS
 from pipeline.task_geometry import Grid
 
 BUCKETS = 4  # trials replayed in groups of similar length
-LAYER_BUCKETS = 1  # a layer's few training trials in one batch (105 against 127 ms with 4)
 
 
 @dataclass(frozen=True)
@@ -102,7 +89,7 @@ def prepare(
     )
 
 
-def _optimise(
+def optimise(
     job: FitJob,
     fit_id: str,
     replicate: int,
@@ -132,7 +119,7 @@ def _optimise(
     return optimum, seed
 
 
-def _start_record(job: FitJob, objective, names) -> dict | None:
+def start_record(job: FitJob, objective, names) -> dict | None:
     """A pinned start with its error replayed on this fit's training data beside the error
     it was recorded with: equal on the cohort it was fitted to, a check that it is that fit."""
     start = job.settings.start
@@ -142,7 +129,7 @@ def _start_record(job: FitJob, objective, names) -> dict | None:
     return {**start, "replayed_train_error": float(objective(vector)[0])}
 
 
-def _result(
+def fit_result(
     fit_id: str, replicate: int, seed: int, job: FitJob, optimum: Optimum, names, bounds
 ) -> FitResult:
     return FitResult(
@@ -181,11 +168,11 @@ def fit_individual(
     def objective(genes: np.ndarray) -> np.ndarray:
         return replay_error(as_params(genes), train, BUCKETS, substeps=settings.substeps)
 
-    optimum, seed = _optimise(
+    optimum, seed = optimise(
         job, model, replicate, objective, bounds, PARAMETERS, checkpoint, workers
     )
-    result = _result(model, replicate, seed, job, optimum, PARAMETERS, bounds)
-    result.start = _start_record(job, objective, PARAMETERS)
+    result = fit_result(model, replicate, seed, job, optimum, PARAMETERS, bounds)
+    result.start = start_record(job, objective, PARAMETERS)
     predictions = replay(result.parameter_arrays(), job.scenes, settings.substeps)[0]
     frequent = np.full_like(predictions, most_frequent_block(train))
     result.accuracy = {
@@ -198,91 +185,6 @@ def fit_individual(
         scored = replay(result.parameter_arrays(), other.scenes, settings.substeps)[0]
         result.uninstructed = other.score(scored)["all"]
     return result, replay_frame(predictions, job)
-
-
-def _training_rows(
-    job: FitJob, interaction: pd.DataFrame, styles: str
-) -> tuple[np.ndarray, list[dict] | None]:
-    """Rows the layer trains on: Section 4.6's trials by dyad style (the mix, or only
-    serial trials with the same total), or every trial of the training dyads."""
-    per_style = job.settings.negotiation_training
-    if per_style is not None and styles == "serial":
-        per_style = {"serial": sum(per_style.values()), "parallel": 0}
-    chosen = negotiation_training(
-        job.index,
-        job.split,
-        interaction,
-        dataclasses.replace(job.settings, negotiation_training=per_style),
-    )
-    if chosen is None:
-        return job.rows("train"), None
-    return trial_rows(job.index, chosen), chosen.to_dict(orient="records")
-
-
-def fit_negotiation_layer(
-    settings: Chapter4Settings,
-    layer_id: str,
-    replicate: int,
-    individual: FitResult,
-    fit_input: Path,
-    logs: Path,
-    checkpoint: Path,
-    workers: int,
-) -> tuple[FitResult, pd.DataFrame]:
-    """A negotiation layer on top of its individual model, whose lateral kernel stays as
-    fitted: the layer's nine parameters are fitted on the dyadic training trials. Beside
-    it the individual models alone ("without"), the layer's fields with the coupling off
-    ("uncoupled": what the coupling adds is the difference), the nearest-block baseline,
-    and the conflicts each predicts beside the logs' own."""
-    spec = NEGOTIATION_LAYERS[layer_id]
-    if individual.model != spec.model:
-        raise ValueError(f"layer {layer_id} rides on {spec.model}, not {individual.model}")
-    job = prepare(settings, fit_input, logs, spec.condition, spec.condition != "distance", True)
-    policy = individual.parameter_arrays()
-    interaction = dyad_interaction(job.index, Path(logs))
-    rows, trained_on = _training_rows(job, interaction, spec.styles)
-    train = job.scenes.subset(rows)
-    bounds = settings.bounds["layer"]
-
-    def objective(genes: np.ndarray) -> np.ndarray:
-        layer = as_params(genes, NEGOTIATION_PARAMETERS)
-        return layer_error(policy, layer, train, LAYER_BUCKETS, substeps=settings.substeps)
-
-    fit_id = f"negotiation_{layer_id}"
-    # the search begins at the individual models themselves: the policy's fields, no coupling
-    natural = {k: float(v[0]) for k, v in as_policy(policy).items()}
-    optimum, seed = _optimise(
-        job, fit_id, replicate, objective, bounds, NEGOTIATION_PARAMETERS, checkpoint, workers,
-        natural,
-    )  # fmt: skip
-    result = _result(fit_id, replicate, seed, job, optimum, NEGOTIATION_PARAMETERS, bounds)
-    result.start = _start_record(job, objective, NEGOTIATION_PARAMETERS)
-    result.individual_model = individual.model
-    result.policy = dict(individual.parameters)
-    result.training_trials = trained_on
-    layer = result.parameter_arrays()
-    scenes, substeps = job.scenes, settings.substeps
-    decisions = {
-        "with": replay_layer(policy, layer, scenes, substeps),
-        "uncoupled": replay_layer(policy, without_coupling(layer), scenes, substeps),
-        "without": (
-            replay(policy, scenes, substeps),
-            replay(policy, scenes.as_seen_by_partner(), substeps),
-        ),
-    }
-    result.accuracy = {name: job.score(own[0]) for name, (own, _) in decisions.items()}
-    result.accuracy["nearest_block"] = job.score(nearest_block(scenes))
-    result.conflicts = {
-        name: conflicts.summary(
-            conflicts.per_trial(own[0], partner[0], scenes.valid, job.index.frame),
-            interaction,
-            job.split,
-        )
-        for name, (own, partner) in decisions.items()
-    }
-    own = decisions["with"][0][0]
-    result.per_dyad = per_group_accuracy(own, scenes, job.index).round(6).to_dict()
-    return result, replay_frame(own, job)
 
 
 def replay_frame(predictions: np.ndarray, job: FitJob) -> pd.DataFrame:

@@ -1,5 +1,5 @@
 """The step that derives, from the validated HRC inputs, the measures everything downstream
-reads (the motion logs' fit input is in ``pipeline.cli.motion_inputs``)."""
+reads (the motion logs' fit input is in ``pipeline.cli.motion_fit_input``)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """Steps that write the seeded synthetic HRC cohort and interviews (the embedded default
-input of Chapters 5-6; the motion logs' step is in ``pipeline.cli.motion_inputs``)."""
+input of Chapters 5-6; the motion logs' step is in ``pipeline.cli.synthesise_motion``)."""
 
 from __future__ import annotations
 

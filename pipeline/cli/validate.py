@@ -1,6 +1,6 @@
 """The step that validates a run's HRC inputs once, before any other job reads them: every
 check, then the typed copies every downstream job reads and the record of what was read
-(the motion logs' step is in ``pipeline.cli.motion_inputs``)."""
+(the motion logs' step is in ``pipeline.cli.validate_motion``)."""
 
 from __future__ import annotations
 

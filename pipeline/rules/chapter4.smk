@@ -22,7 +22,7 @@ rule fit_policy:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(wildcards.model),
         inputs=MOTION_DIGEST,
-        code=code("fit"),
+        code=code("fit_policy"),
     threads: config["chapter4"]["threads"]
     conda:
         ENV
@@ -52,7 +52,7 @@ rule fit_negotiation:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         start=lambda wildcards: start_of(f"negotiation_{wildcards.layer}"),
         inputs=MOTION_DIGEST,
-        code=code("fit"),
+        code=code("fit_negotiation"),
     threads: config["chapter4"]["threads"]
     conda:
         ENV
@@ -78,7 +78,7 @@ rule score_colour:
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
-        code=code("fit"),
+        code=code("score_colour"),
     conda:
         ENV
     log:

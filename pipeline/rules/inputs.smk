@@ -41,7 +41,7 @@ rule validate_motion:
         lost=json.dumps(config["motion"]["lost_share"], sort_keys=True),
         kind=MOTION_KIND,
         inputs=MOTION_DIGEST,
-        code=code("motion_inputs"),
+        code=code("validate_motion"),
     conda:
         ENV
     log:

@@ -14,7 +14,7 @@ if SYNTHETIC_MOTION:
             seed=SEED,
             settings=json.dumps(config["synthetic"]["motion"], sort_keys=True),
             out_dir=lambda wildcards: f"data/raw/synthetic/motion/{wildcards.experiment}",
-            code=code("motion_inputs"),
+            code=code("synthesise_motion"),
         conda:
             ENV
         log:
@@ -33,7 +33,7 @@ rule motion_fit_input:
         logs=lambda wildcards: MOTION_DIRS[wildcards.experiment],
         factor=config["motion"]["downsample"],
         inputs=MOTION_DIGEST,
-        code=code("motion_inputs"),
+        code=code("motion_fit_input"),
     conda:
         ENV
     log:

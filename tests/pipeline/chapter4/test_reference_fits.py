@@ -9,8 +9,9 @@ from dnf_core.negotiation import NEGOTIATION_PARAMETERS, layer_error
 from dnf_core.policies import PARAMETERS, replay_error
 from pipeline import config as pipeline_config
 from pipeline.chapter4.fit import as_params, dyad_interaction
+from pipeline.chapter4.layer_fit import LAYER_BUCKETS, training_rows
 from pipeline.chapter4.reference import read_shipped, sha256
-from pipeline.chapter4.run import LAYER_BUCKETS, Chapter4Settings, _training_rows, prepare
+from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from tests.conftest import ROOT
 from tests.pipeline.chapter4.cohort import write_cohort
@@ -63,7 +64,7 @@ def test_each_shipped_fit_replays_its_recorded_training_error(cohort):
             settings, cohort / "dyadic_fit_input.parquet", cohort / "dyadic",
             spec.condition, spec.condition != "distance", True,
         )  # fmt: skip
-        rows, _ = _training_rows(job, dyad_interaction(job.index, cohort / "dyadic"), spec.styles)
+        rows, _ = training_rows(job, dyad_interaction(job.index, cohort / "dyadic"), spec.styles)
         fit = fits[f"negotiation_{layer_id}"][0]
         genes = np.array([[fit.parameters[p] for p in NEGOTIATION_PARAMETERS]])
         error = layer_error(

@@ -11,7 +11,10 @@ from tests.conftest import ROOT
 @pytest.mark.parametrize(
     ("module", "foreign"),
     [
-        ("pipeline.cli.fit", {"pipeline/chapter4/reference.py", "pipeline/registry.yaml"}),
+        ("pipeline.cli.fit_policy", {"pipeline/chapter4/reference.py", "pipeline/registry.yaml"}),
+        ("pipeline.cli.fit_negotiation", {"pipeline/chapter4/reference.py"}),
+        # a policy fit does not run the negotiation layer: an edit there leaves it alone
+        ("pipeline.cli.fit_policy", {"dnf_core/negotiation.py", "pipeline/chapter4/layer_fit.py"}),
         ("pipeline.cli.recovery", {"pipeline/registry.yaml", "pipeline/exhibits/recovery.py"}),
     ],
 )
