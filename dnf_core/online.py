@@ -1,21 +1,18 @@
-"""A trained policy model run online: fed the present scene step by step, it decides.
+"""A trained policy field run online: fed the present scene step by step, it decides.
 
 The replays of `dnf_core.policies` feed recorded trials in; here the scene is not known
 in advance (a simulated person deciding with a DNF, or the robot of the closed-loop
 sessions), so each step is fed the current wrist (or hand) and the blocks still on the
 table, and the current decision is read off the field as in the replays (Section 4.8:
 the block under the one supra-threshold peak, no block, or undecided). T independent
-scenes advance together, as every batch axis in dnf_core.
+scenes advance together, as every batch axis in dnf_core. The whole architecture with its
+negotiation layer, run the same way, is `dnf_core.online_architecture`.
 """
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
-from dnf_core.colour_policy import OnlineColour
-from dnf_core.negotiation import layer_architecture
 from dnf_core.policies import (
     PARAMETERS,
     Scenes,
@@ -26,7 +23,7 @@ from dnf_core.policies import (
 from dnf_core.simulation import Simulation
 
 
-class _Live:
+class LiveClock:
     """The clock `table_field` reads (always sample 0 of one-sample scenes we overwrite)."""
 
     sample = 0
@@ -64,7 +61,7 @@ class OnlinePolicy:
         )
         self.substeps = substeps
         self.sim = Simulation(
-            table_field(params, self.scenes, _Live(), stimuli), n_trials=n, dtype=dtype
+            table_field(params, self.scenes, LiveClock(), stimuli), n_trials=n, dtype=dtype
         )
 
     def step(self, wrist: np.ndarray, present: np.ndarray) -> np.ndarray:
@@ -84,93 +81,3 @@ class OnlinePolicy:
     def activation(self) -> np.ndarray:
         """(T, *shape) current activation."""
         return self.sim.get("u", "activation")[0]
-
-
-class OnlineArchitecture:
-    """The decision-making architecture of Fig 3.1 run online over T scenes: the Colour
-    policy's shortlist (its trace demonstrated the colour order), the policy integrator as
-    the agent's own model alone, and the negotiation layer (`dnf_core.negotiation`): the own
-    field fed its own hand and the partner field fed the partner's wrist, coupled. Each step
-    returns both decisions, with the layer and without it (the own integrator alone).
-
-    colour_of_block (K,): each block's colour index in the colour order; blocks (T, K, 2).
-    """
-
-    def __init__(
-        self,
-        policy: dict[str, np.ndarray],
-        layer: dict[str, np.ndarray],
-        shape: tuple[int, int],
-        blocks: np.ndarray,
-        colour_of_block: np.ndarray,
-        trace: np.ndarray,
-        stimuli: StimulusSettings | None = None,
-        substeps: int = 1,
-    ) -> None:
-        self.colour_of_block = np.asarray(colour_of_block)
-        n_colours = int(self.colour_of_block.max()) + 1
-        self.trace = trace
-        self.colour = OnlineColour(trace, len(blocks), n_colours)
-        self.own = OnlinePolicy(policy, shape, blocks, stimuli, substeps)
-        n, k = self.own.blocks.shape[:2]
-        # one-sample dyadic scenes, sharing the own policy's blocks, overwritten each step
-        self.scenes = dataclasses.replace(
-            self.own.scenes,
-            partner_wrist=np.zeros((n, 1, 2)),
-            partner_labels=np.zeros((n, 1), dtype=np.int64),
-        )
-        first = {p: np.atleast_1d(np.asarray(layer[p], dtype=float))[:1] for p in PARAMETERS}
-        self.layer = Simulation(
-            layer_architecture(policy, first, self.scenes, _Live(), stimuli),
-            n_trials=n,
-            dtype=np.float32,
-        )
-        self.substeps = substeps
-
-    @property
-    def blocks(self) -> np.ndarray:
-        return self.own.blocks
-
-    @property
-    def shortlist(self) -> np.ndarray:
-        """(T, K) the blocks on the colour shortlist at the last step."""
-        return self.scenes.present[:, 0]
-
-    def new_scene(self, rows: np.ndarray, blocks: np.ndarray) -> None:
-        """New block positions for the given scenes, every field there back at rest."""
-        self.own.blocks[rows] = blocks
-        for sim in (self.own.sim, self.layer, self.colour.sim):
-            sim.reset_trials(rows)
-        self.colour.sim.states["memory"]["output"][:, rows] = self.trace
-
-    def step(
-        self, own_hand: np.ndarray, partner_wrist: np.ndarray, on_table: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """One sample: own_hand, partner_wrist (T, 2) cells; on_table (T, K). Returns the
-        decisions with the layer and without it, (T,) blocks 1..K, NO_BLOCK or UNDECIDED."""
-        colours = np.stack(
-            [
-                on_table[:, self.colour_of_block == c].any(axis=1)
-                for c in range(self.colour.present.shape[1])
-            ],
-            axis=1,
-        )
-        selected = self.colour.step(colours)
-        shortlist = on_table & (self.colour_of_block[None, :] == selected[:, None])
-        without = self.own.step(own_hand, shortlist)  # writes the shared wrist and shortlist
-        self.scenes.partner_wrist[:, 0] = partner_wrist
-        for _ in range(self.substeps):
-            self.layer.step()
-        with_layer = read_decisions(
-            self.layer.get("own", "activation")[0], self.blocks, self.shortlist
-        )
-        return with_layer, without
-
-    def fields(self) -> dict[str, np.ndarray]:
-        """The current activations (T, *shape): the own policy alone, and the layer's own and
-        partner field. For figures."""
-        return {
-            "own_policy": self.own.activation,
-            "own_layer": self.layer.get("own", "activation")[0],
-            "partner_layer": self.layer.get("partner", "activation")[0],
-        }

@@ -145,11 +145,11 @@ def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTab
     model's readout; the wizard's decisions are not logged per step), how often the model's
     field holds several peaks, and the blocks and conflicts per character. It shows why a
     robot that waits leaves the person most of the blocks."""
-    model = samples["model_without_layer"].where(
-        samples["condition"] == "no_negotiation", samples["model_with_layer"]
-    )
+    without = samples["condition"] == "no_negotiation"
+    model = samples["model_without_layer"].where(without, samples["model_with_layer"])
+    peak = samples["peak_without_layer"].where(without, samples["peak_with_layer"])
     rows, values = [], []
-    for (experiment, condition), group in samples.assign(model=model).groupby(
+    for (experiment, condition), group in samples.assign(model=model, peak=peak).groupby(
         ["experiment", "condition"], sort=False
     ):
         at_ready = group["robot_state"] == "ready"
@@ -159,6 +159,7 @@ def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTab
         is_model = condition != "wizard"
         picks = float((group.loc[at_ready, "model"] > 0).mean()) if is_model else np.nan
         several = float((group["model"] < 0).mean()) if is_model else np.nan
+        peak_at_ready = float(group.loc[at_ready, "peak"].median()) if is_model else np.nan
         robot_blocks = float(built["blocks_robot"].mean())
         rows.append(
             {
@@ -166,6 +167,9 @@ def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTab
                 "Condition": CONDITION_LABELS[experiment][condition],
                 "At the ready pose (share of steps)": f"{at_ready.mean():.3f}",
                 "Model names a block there": "-" if not is_model else f"{picks:.3f}",
+                "Field's peak at a block there (median)": "-"
+                if not is_model
+                else f"{peak_at_ready:+.3f}",
                 "Model undecided (several peaks)": "-" if not is_model else f"{several:.3f}",
                 "Blocks by the robot per character": f"{robot_blocks:.2f}",
                 "Blocks per character": f"{built['blocks_total'].mean():.2f}",
@@ -176,13 +180,17 @@ def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTab
         values += [
             (key, "ready_share", float(at_ready.mean())),
             (key, "picks_at_ready", picks),
+            (key, "peak_at_ready", peak_at_ready),
             (key, "robot_blocks", robot_blocks),
         ]
     notes = (
         "Steps: the architecture's samples (every 0.15 s) while a character is built. The "
         "ready pose is where the robot waits for a decision (Section 5.2); a decision of no "
         "block there is read again a second later. The model's readout is the Chapter 4 "
-        "one: the block under the one supra-threshold peak, no block, or undecided.",
+        "one: the block under the one supra-threshold peak, no block, or undecided. Field's "
+        "peak: the highest activation of the deciding field (the layer's own field, or the "
+        "integrator without the layer) at a block on the colour shortlist; the field names a "
+        "block once it is above 0.",
         "The wizard (Section 5.3 protocol) decides at the ready pose as soon as the robot is "
         "there, so its robot hardly stands there; its decisions are not logged per step.",
     )

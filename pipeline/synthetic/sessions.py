@@ -8,8 +8,8 @@ the model without it, Experiment 2 the model with it against a human "Wizard of 
 - The robot: a planar arm (`pipeline.synthetic.robot`) whose decisions reach its
   controller only at the ready position and at the ready-to-grasp pose; once a grasp has
   started it is finished (Section 5.2). The model's decision comes from the fitted Chapter 4
-  architecture (`dnf_core.online.OnlineArchitecture`: the colour shortlist, the integrator
-  fed the robot's gripper as its own model and the person's wrist as the partner's, and the
+  architecture (`dnf_core.online_architecture`: the colour shortlist, the integrator fed
+  the robot's gripper as its own model and the person's wrist as the partner's, and the
   negotiation layer on top), fed the live scene at the fitting input's rate; without the
   layer, the integrator alone decides. The wizard (`pipeline.synthetic.wizard`) decides at
   the same moments as Section 5.3's protocol asks.
@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 
 from dnf_core.colour_policy import demonstrate
-from dnf_core.online import OnlineArchitecture
+from dnf_core.online_architecture import OnlineArchitecture
 from dnf_core.policies import NO_BLOCK
 from pipeline.characters import blocks_of
 from pipeline.constants import HRC_CHARACTERS, HRC_CONDITIONS
@@ -386,6 +386,7 @@ def simulate_sessions(
         with_layer, without = arch.step(
             grid.cells(arms[:, 0], arms[:, 1]), grid.cells(hands[:, 0], hands[:, 1]), on_table
         )
+        peaks = arch.peaks()
         for k, p in enumerate(people):
             if p.done or t < paused[k]:
                 continue
@@ -407,6 +408,7 @@ def simulate_sessions(
                     p.plan.experiment, p.plan.participant, w.condition, p.session + 1,
                     w.character, t - w.start, *hands[k], *arms[k], w.robot,
                     int(w.robot_target or NO_BLOCK), int(with_layer[k]), int(without[k]),
+                    float(peaks["with_layer"][k]), float(peaks["without"][k]),
                 )
             )  # fmt: skip
             if record == p.plan.participant and p.session == 0 and p.index == 0:
@@ -434,6 +436,6 @@ def simulate_sessions(
     columns = [
         "experiment", "participant", "condition", "session_order", "character", "t",
         "hand_x", "hand_y", "robot_x", "robot_y", "robot_state", "robot_target",
-        "model_with_layer", "model_without_layer",
+        "model_with_layer", "model_without_layer", "peak_with_layer", "peak_without_layer",
     ]  # fmt: skip
     return characters, pd.DataFrame(samples, columns=columns), frames

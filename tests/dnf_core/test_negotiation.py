@@ -133,7 +133,7 @@ def test_the_online_architecture_decides_as_the_replays_of_the_same_scene():
     """Colour shortlist, own integrator and the layer, fed step by step, make the decisions
     the offline replays make of the recorded scene."""
     from dnf_core.colour_policy import demonstrate, select_colours
-    from dnf_core.online import OnlineArchitecture
+    from dnf_core.online_architecture import OnlineArchitecture
 
     rng = np.random.default_rng(8)
     n, samples = 3, 40
@@ -175,7 +175,7 @@ def test_the_online_architecture_decides_as_the_replays_of_the_same_scene():
 
 def test_a_new_scene_starts_its_fields_at_rest_while_the_others_go_on():
     from dnf_core.colour_policy import demonstrate
-    from dnf_core.online import OnlineArchitecture
+    from dnf_core.online_architecture import OnlineArchitecture
 
     blocks = np.tile(BLOCKS, (2, 1, 1))
     online = OnlineArchitecture(

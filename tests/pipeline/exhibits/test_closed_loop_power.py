@@ -70,6 +70,9 @@ def test_the_decisions_table_counts_the_ready_pose_and_the_models_picks():
             # own condition): a block at 4 of them and several peaks at one step
             "model_with_layer": [3, 0, 0, 2, 0, 0, 0, 0, 1, 1] + [0] * 10,
             "model_without_layer": [9] * 10 + [1, 1, 1, 1, -1, 0, 0, 0, 2, 2],
+            "peak_with_layer": [0.5, -0.5, -0.5, 0.2, -0.4, -0.3, -0.3, -0.3, 0.9, 0.9]
+            + [9.0] * 10,
+            "peak_without_layer": [9.0] * 10 + [0.1] * 5 + [-1.0] * 3 + [2.0, 2.0],
         }
     )
     characters = pd.DataFrame(
@@ -87,3 +90,6 @@ def test_the_decisions_table_counts_the_ready_pose_and_the_models_picks():
     assert table.loc["Without negotiation", "Model names a block there"] == "0.500"
     assert table.loc["Without negotiation", "Model undecided (several peaks)"] == "0.100"
     assert table.loc["Without negotiation", "Blocks by the robot per character"] == "3.00"
+    # the deciding field's median peak over the ready steps: its own column per condition
+    assert table.loc["With negotiation", "Field's peak at a block there (median)"] == "-0.300"
+    assert table.loc["Without negotiation", "Field's peak at a block there (median)"] == "+0.100"
