@@ -120,3 +120,13 @@ def test_an_overlay_that_is_not_one_mapping_is_named_with_its_line(root, tmp_pat
 def test_a_directory_given_as_a_config_file(tmp_path):
     with pytest.raises(InputError, match="is a directory; expected a YAML config file"):
         config.read_yaml(tmp_path)
+
+
+def test_real_hrc_input_without_its_questionnaire_says_what_it_needs(root, tmp_path):
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text("input:\n  hrc: {characters: data/hrc_characters.csv}\n")
+    with pytest.raises(InputError) as error:
+        config.load(root / "config" / "config.yaml", overlay)
+    message = str(error.value)
+    assert "key 'input.hrc'" in message
+    assert "{characters: <path>, questionnaire: <path>} (both keys)" in message
