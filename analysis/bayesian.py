@@ -14,6 +14,7 @@ from typing import Literal
 
 import numpy as np
 from baycomp import CorrelatedTTest
+from scipy import stats
 
 Normalisation = Literal["max", "fixed", "none"]
 
@@ -72,3 +73,29 @@ def correlated_ttest(x: np.ndarray, y: np.ndarray, rope: float, runs: int = 1) -
         p_rope=float(p_rope),
         p_above=float(p_above),
     )
+
+
+@dataclass(frozen=True)
+class InvertedPosterior:
+    """The Student t posterior (location, scale, df) that gives two printed tails."""
+
+    mean: float
+    scale: float
+    df: int
+
+
+def posterior_from_tails(p_below: float, p_above: float, rope: float, df: int) -> InvertedPosterior:
+    """The posterior of mean(y - x) whose tails beyond -rope and +rope are p_below and
+    p_above: a Student t with df degrees of freedom has two free parameters, and its two
+    tails fix them (t quantiles a = T^-1(p_below), b = T^-1(1 - p_above): the scale is
+    2 rope / (b - a) and the mean rope - b scale). How a printed Bayesian row is read back
+    into the mean difference its data must have had, and from there their rescaling."""
+    if not (0 < p_below < 1 and 0 < p_above < 1) or p_below + p_above >= 1 or rope <= 0:
+        raise ValueError(
+            f"tails {p_below:g} and {p_above:g} beyond a ROPE of {rope:g}: expected two "
+            "probabilities in (0, 1) summing below 1 and a positive ROPE"
+        )
+    low = stats.t.ppf(p_below, df)
+    high = stats.t.isf(p_above, df)
+    scale = 2 * rope / (high - low)
+    return InvertedPosterior(mean=float(rope - high * scale), scale=float(scale), df=int(df))

@@ -6,3 +6,5 @@
 bayes:
   normalise_measures: {conflicts: max}   # overlays merge key by key: name it to undo it
   lower_is_better: [completion_time, conflicts]
+  tables:
+    "5.10": {normalise_measures: {completion_time: max, robot_task_share: max, conflicts: max}}

@@ -156,6 +156,14 @@ bayes:
          animacy: 0.1, likeability: 0.1, perceived_intelligence: 0.1, perceived_safety: 0.1,
          collaboration: 0.1, interaction: 0.1, robot_perception: 0.1, acting: 0.1}
   lower_is_better: []                 # no measure reads the lower tail as "better"
+  # Per thesis table, keys that replace the ones above for that table. Table 5.10's printed
+  # tails imply the data it tested (README, "Bayesian conventions"): the completion times
+  # divided by 1000 (implied divisor 1000.25, 996 to 1004 over the printed digits) and the
+  # task shares unscaled (1.07, 0.89 to 1.25); a maximum fits neither.
+  tables:
+    "5.10":
+      normalise_measures: {completion_time: fixed, robot_task_share: none, conflicts: none}
+      divisor: {completion_time: 1000}
 
 # PyMC estimation beside the baycomp tables (same data, normalisation and ROPE as `bayes`).
 bayes_estimation:

@@ -98,13 +98,22 @@ def title(exhibit_id: str) -> str:
     return {"table": "Table ", "fig": "Figure "}[kind] + number.replace("_", ".")
 
 
+def for_table(section: Mapping, table: str | None) -> dict:
+    """A config section with its per-table overrides (`tables: {<thesis table>: {...}}`)
+    applied for one table: each key given there replaces the section's."""
+    overrides = dict(section.get("tables") or {}).get(table, {})
+    return {k: v for k, v in section.items() if k != "tables"} | dict(overrides)
+
+
 def run_options(exhibit: Mapping, config: Mapping) -> dict:
     """The run's values an entry's builder receives: the config sections it names
-    (`config_section`) and the seed if it is `seeded`."""
+    (`config_section`, with the overrides for the thesis table it reproduces or follows,
+    `conventions_of`) and the seed if it is `seeded`."""
     sections = exhibit.get("config_section", [])
+    table = exhibit.get("conventions_of", exhibit.get("reported"))
     options: dict = {}
     for section in [sections] if isinstance(sections, str) else sections:
-        options |= dict(config.get(section, {}))
+        options |= for_table(config.get(section, {}), table)
     if exhibit.get("seeded"):
         options["seed"] = config["seed"]
     return options

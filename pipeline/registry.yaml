@@ -209,6 +209,7 @@ tables:
     config_section: [bayes, bayes_estimation]
     seeded: true
     experiment: exp2
+    conventions_of: "5.10"   # the per-table bayes settings it follows (same comparison)
     measures: [robot_task_share, completion_time, conflicts, anthropomorphism, animacy, likeability, perceived_intelligence, perceived_safety]
     reported: "none"
     caption: "PyMC estimate of the model-minus-human difference per measure with its 95% HDI and the posterior shares below, inside and above the ROPE (beside Tables 5.10-5.11)."

@@ -17,6 +17,13 @@ assumed, and which tail it labels "Model is better". Its own numbers settle some
   pairing is tried under every convention: a convention reproduces a printed number when
   some pairing gives it within half a unit of its print.
 
+- **Rescaling, every row with printed means.** A Student t posterior has two free
+  parameters and a row prints two tails, so the tails give back the posterior's location:
+  the mean difference in the units the test saw (`analysis.bayesian.posterior_from_tails`).
+  The printed means' difference over it is the divisor the data were rescaled by, whatever
+  the runs (they change the scale only): 1 is no rescaling; the largest value in the data
+  is at least the larger printed mean ("max").
+
 Tables 5.11 and 6.9 have no transcribed body, and no other row's data are pinned.
 """
 
@@ -29,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from analysis.bayesian import correlated_ttest, normalise
+from analysis.bayesian import correlated_ttest, normalise, posterior_from_tails
 from analysis.granularity import PrintedSummary, pairings, samples_with_summary
 from pipeline.reproduction.derived import BAYES_TABLES, PINNED_CONFLICTS
 from pipeline.reproduction.match import agrees
@@ -40,6 +47,11 @@ MEANS_OF = {"5.10": ("5.7", "negotiation", "wizard"), "6.8": ("6.4", "model", "w
 NORMALISATIONS = ("none", "max")
 LABELS = ("model higher", "model lower")
 CAR_PARTICIPANTS, CAR_TRIALS = 16, 3  # Section 6.4
+PARTICIPANTS = {"5.10": 40, "6.8": CAR_PARTICIPANTS}  # Sections 5.5.2 and 6.4
+MAX_SPREAD = 4.0  # SDs above the larger mean that the largest of n <= 40 values can reach
+# The step of a measure's per-participant values where it has one: the largest value is a
+# multiple of it (Experiment 2's conflicts are whole counts; the car task's, means of 3)
+VALUE_STEP = {("5.10", "conflicts"): 1.0, ("6.8", "conflicts"): 1 / CAR_TRIALS}
 Known = Mapping[tuple, tuple[float, float]]  # (table, row, column) -> (value, tolerance)
 
 
@@ -184,3 +196,75 @@ def settled(reproduced: pd.DataFrame) -> pd.DataFrame:
             row[cell] = f"{cells.printed.iloc[0]}: {hits or 'no'} of {len(cells)} conventions"
         out.append(row)
     return pd.DataFrame(out)
+
+
+def _location_range(known: Known, table: str, measure: str, label: str, df: int):
+    """The posterior location (model minus other) over the printed tails' rounding."""
+    rope = known[(table, measure, "rope")][0]
+    (better, better_tol), (other, other_tol) = (
+        known[(table, measure, c)] for c in ("model_better", "human_better")
+    )
+    # "model higher": Model is better = P(model - other > ROPE), the upper tail
+    above, below = (better, other) if label == "model higher" else (other, better)
+    above_tol, below_tol = (
+        (better_tol, other_tol) if label == "model higher" else (other_tol, better_tol)
+    )
+    corners = [
+        -posterior_from_tails(a, b, rope, df).mean  # the posterior is of other - model
+        for a in (above - above_tol, above + above_tol)
+        for b in (below - below_tol, below + below_tol)
+        if a > 0 and b > 0
+    ]
+    centre = -posterior_from_tails(above, below, rope, df).mean
+    return centre, min(corners), max(corners)
+
+
+def implied_rescaling(known: Known) -> pd.DataFrame:
+    """Per printed row of Tables 5.10 and 6.8, read with the tail label its means allow: the
+    mean difference the tails imply (in the test's units), the divisor that takes the printed
+    means' difference there, its range over the printed numbers' rounding, and which
+    rescalings that range admits ('none': 1; 'max': from the larger mean to MAX_SPREAD SDs
+    above it, on the measure's VALUE_STEP where it has one)."""
+    labels = {
+        (r["table"], r["row"]): r["label the means allow"] for _, r in tail_order(known).iterrows()
+    }
+    rows = []
+    for (table, measure), label in labels.items():
+        source, model, other = MEANS_OF[table]
+        keys = [(source, measure, f"{c}/{s}") for c in (model, other) for s in ("mean", "sd")]
+        if (table, measure, "rope") not in known or any(k not in known for k in keys):
+            continue
+        (m1, t1), (sd1, _), (m2, t2), (sd2, _) = (known[k] for k in keys)
+        centre, low, high = _location_range(known, table, measure, label, PARTICIPANTS[table] - 1)
+        difference = m1 - m2
+        divisor = difference / centre
+        bounds = sorted(
+            (difference + sign * (t1 + t2)) / location
+            for sign in (-1, 1)
+            for location in (low, high)
+        )
+        largest = max(m1, m2)
+        maximum = (max(largest, bounds[0]), min(largest + MAX_SPREAD * max(sd1, sd2), bounds[-1]))
+        step = VALUE_STEP.get((table, measure))
+        admits = [
+            name
+            for name, possible in {
+                "none": bounds[0] <= 1.0 <= bounds[-1],
+                "max": maximum[0] <= maximum[1]
+                and (step is None or np.floor(maximum[1] / step) * step >= maximum[0]),
+            }.items()
+            if possible
+        ]
+        rows.append(
+            {
+                "table": table,
+                "row": measure,
+                "label": label,
+                "printed difference": f"{difference:.6g} (Table {source})",
+                "implied difference (test units)": f"{centre:.6g}",
+                "implied divisor": f"{divisor:.6g}",
+                "over the rounding": f"{bounds[0]:.6g} to {bounds[-1]:.6g}",
+                "rescaling it admits": ", ".join(admits) or "neither none nor max",
+            }
+        )
+    return pd.DataFrame(rows)

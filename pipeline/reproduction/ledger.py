@@ -384,6 +384,17 @@ def _bayes_section(ledger: pd.DataFrame) -> list[str]:
         "",
         _table(bayes_conventions.tail_order(known)),
         "",
+        "Rescaling, every row with printed means: a Student t posterior has two free "
+        "parameters, so a row's two printed tails give back its location, the mean difference "
+        "in the units the test saw (analysis.bayesian.posterior_from_tails, exact against "
+        "baycomp). The printed means' difference over it is the divisor the data were "
+        "rescaled by, whatever the runs; its range follows the printed digits of the tails "
+        "and the means. 'max' admits a divisor from the larger mean to "
+        f"{bayes_conventions.MAX_SPREAD:g} SDs above it (a multiple of the values' step for "
+        "counts).",
+        "",
+        _table(bayes_conventions.implied_rescaling(known)),
+        "",
         "Where the thesis's numbers pin the data (Table 6.4's conflicts; Table 5.13's for "
         "Experiment 2), every pairing of participants across the conditions is tried under "
         "every convention (rescaling, runs, tail label): which reproduce the printed cells "

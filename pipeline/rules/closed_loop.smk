@@ -140,7 +140,7 @@ rule rope_sensitivity:
         outputs_of(registry.of_rule("rope_sensitivity")),
     params:
         registry=helpers.registry_entries(rule="rope_sensitivity"),
-        bayes=json.dumps(config["bayes"], sort_keys=True),
+        bayes=json.dumps(registry.for_table(config["bayes"], "5.10"), sort_keys=True),
         label=SPREADS_LABEL,
         code=code("rope_sensitivity"),
     conda:

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from analysis.bayesian import correlated_ttest, normalise
+from analysis.bayesian import correlated_ttest, normalise, posterior_from_tails
 
 
 @pytest.fixture
@@ -60,3 +60,23 @@ def test_either_side_reads_its_own_tails(pair):
     assert y_higher > 0.99 > 0.01 > y_lower
     assert result.higher_lower(of_y=False) == pytest.approx((y_lower, y_higher))
     assert swapped.higher_lower(of_y=False) == pytest.approx((y_higher, y_lower))
+
+
+@pytest.mark.parametrize(
+    ("shift", "rope", "runs"), [(0.02, 0.01, 1), (-0.03, 0.02, 10), (0.0, 0.05, 1)]
+)
+def test_two_tails_give_back_baycomps_posterior(shift, rope, runs):
+    rng = np.random.default_rng(11)
+    x = rng.normal(0.5, 0.1, 40)
+    y = x + rng.normal(shift, 0.05, 40)
+    result = correlated_ttest(x, y, rope=rope, runs=runs)
+    inverted = posterior_from_tails(result.p_below, result.p_above, rope, result.df)
+    assert inverted.mean == pytest.approx(result.mean, rel=1e-6, abs=1e-9)
+    assert inverted.scale == pytest.approx(result.scale, rel=1e-6)
+
+
+def test_tails_that_leave_no_rope_are_refused():
+    with pytest.raises(ValueError, match="summing below 1"):
+        posterior_from_tails(0.6, 0.5, 0.1, 39)
+    with pytest.raises(ValueError, match="positive ROPE"):
+        posterior_from_tails(0.01, 0.02, 0.0, 39)

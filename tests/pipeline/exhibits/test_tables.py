@@ -330,17 +330,25 @@ def test_bayes_defaults_label_by_the_higher_model_and_leave_conflicts_unscaled(
     data, measures, root
 ):
     """The config's defaults (the conventions the thesis's numbers settle): "Model is better"
-    is P(model - other > ROPE) for every measure, and conflicts are compared unscaled."""
-    from analysis.bayesian import correlated_ttest, normalise
+    is P(model - other > ROPE) for every measure, conflicts are compared unscaled, and in
+    Table 5.10 the completion times are divided by 1000 and the task shares unscaled."""
+    from analysis.bayesian import correlated_ttest
 
-    defaults = config.load(root / "config" / "config.yaml")["bayes"]
-    got = build(registry.entry("table_5_10"), data, 0.05, defaults).values
+    loaded = config.load(root / "config" / "config.yaml")
+    entry = registry.entry("table_5_10")
+    defaults = registry.run_options(entry, loaded)
+    got = build(entry, data, 0.05, defaults).values
     got = got.set_index(["row", "column"])["value"]
     time = paired_values(measures, "exp2", "completion_time")
-    x, y = normalise(time["negotiation"].to_numpy(), time["wizard"].to_numpy(), "max")
+    x, y = time["negotiation"].to_numpy() / 1000, time["wizard"].to_numpy() / 1000
     assert got[("completion_time", "model_better")] == pytest.approx(
         correlated_ttest(x, y, rope=0.1).p_below  # wizard - model < -rope: model higher
     )
+    share = paired_values(measures, "exp2", "robot_task_share")
+    unscaled = correlated_ttest(share["negotiation"].to_numpy(), share["wizard"].to_numpy(), 0.1)
+    assert got[("robot_task_share", "negligible")] == pytest.approx(unscaled.p_rope)
+    # Table 6.8 keeps the section's defaults: its time by the maximum
+    assert registry.run_options(registry.entry("table_6_8"), loaded).get("divisor") is None
     conflicts = paired_values(measures, "exp2", "conflicts")
     raw = correlated_ttest(
         conflicts["negotiation"].to_numpy(), conflicts["wizard"].to_numpy(), rope=0.5

@@ -111,3 +111,46 @@ def test_tail_order_follows_the_printed_means(thesis):
     assert set(order[order.index.get_level_values(0) == "5.10"]) == {"model higher"}
     assert order[("6.8", "conflicts")] == "model higher"
     assert order[("6.8", "completion_time")] == order[("6.8", "robot_task_share")] == "model lower"
+
+
+def _printed_row(model: np.ndarray, other: np.ndarray, divisor: float, rope: float) -> dict:
+    """Table 5.10's completion-time row and Table 5.7's means and SDs, printed from data
+    rescaled by a known divisor (x: the model, as baycomp is called)."""
+    x, y = normalise(model, other, "fixed", divisor)
+    r = correlated_ttest(x, y, rope=rope, runs=1)
+    cells = {
+        ("5.10", "completion_time", "model_better"): r.p_below,  # P(model - other > rope)
+        ("5.10", "completion_time", "negligible"): r.p_rope,
+        ("5.10", "completion_time", "human_better"): r.p_above,
+        ("5.10", "completion_time", "rope"): rope,
+    }
+    for name, values in (("negotiation", model), ("wizard", other)):
+        cells[("5.7", "completion_time", f"{name}/mean")] = round(values.mean(), 2)
+        cells[("5.7", "completion_time", f"{name}/sd")] = round(values.std(ddof=1), 2)
+    return cells
+
+
+@pytest.mark.parametrize(("divisor", "admits"), [(1000.0, "neither none nor max"), (1.0, "none")])
+def test_a_planted_rescaling_is_read_back_from_the_printed_tails(divisor, admits):
+    rng = np.random.default_rng(5)
+    other = rng.normal(464.0, 76.0, 40)
+    model = other + rng.normal(22.0, 40.0, 40)
+    rope = 0.01 if divisor > 1 else 10.0
+    known, _ = _known_printed(_printed_row(model, other, divisor, rope))
+    row = bc.implied_rescaling(known).set_index(["table", "row"]).loc[("5.10", "completion_time")]
+    low, high = (float(v) for v in row["over the rounding"].split(" to "))
+    assert low <= divisor <= high and high - low < 0.05 * divisor
+    assert row["rescaling it admits"] == admits
+
+
+def test_the_printed_tails_read_table_5_10s_time_as_divided_by_1000(thesis):
+    rows = bc.implied_rescaling(thesis[0]).set_index(["table", "row"])
+    time = rows.loc[("5.10", "completion_time")]
+    low, high = (float(v) for v in time["over the rounding"].split(" to "))
+    assert low <= 1000 <= high and high - low < 10  # 22.35 s between the means: 0.02234
+    assert time["rescaling it admits"] == "neither none nor max"
+    assert rows.loc[("5.10", "robot_task_share"), "rescaling it admits"] == "none"
+    # conflicts are whole counts: no maximum lies between 0.80 and 0.98, and no 1 either
+    assert rows.loc[("5.10", "conflicts"), "rescaling it admits"] == "neither none nor max"
+    # Table 6.8's conflicts, settled by the pinned data as unscaled, read the same way here
+    assert rows.loc[("6.8", "conflicts"), "rescaling it admits"] == "none"
