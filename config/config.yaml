@@ -5,12 +5,12 @@ input:
   # "synthetic" builds the embedded calibrated cohort under data/raw/synthetic/;
   # "closed_loop" takes Experiments 1-2 from the closed-loop sessions (the fitted
   # architecture as the robot), questionnaires and the car task from the calibrated cohort.
-  # For real logs give both CSV files (schemas in README, "Using real data"):
+  # For real logs give both CSV files (schemas in docs/real_data.md):
   # hrc: {characters: data/raw/hrc_characters.csv, questionnaire: data/raw/questionnaire_items.csv}
   hrc: synthetic
   interviews: synthetic             # or data/raw/interviews.csv
   # Motion logs of Chapter 4: 'synthetic', or one directory per experiment with
-  # samples/blocks/picks/participants.parquet (schemas in README, "Using real data").
+  # samples/blocks/picks/participants.parquet (schemas in docs/real_data.md).
   motion: synthetic
 
 synthetic:
@@ -55,7 +55,7 @@ chapter4:
   train_share: 0.667                   # Section 4.6: two thirds of the participants train
   # Field steps per downsampled sample (one sample is 0.15 s): three let a selective field
   # settle between samples (fits with one step stay near a training error of 0.45, with
-  # three 0.38, with six 0.36: README, Chapter 4).
+  # three 0.38, with six 0.36: docs/chapter4.md).
   substeps: 3
   # Section 4.6: the negotiation layer trains on 3 trials of mainly serial and 3 of mainly
   # parallel (training) dyads; null trains on every trial of the training dyads.
@@ -140,7 +140,7 @@ analysis:
   alpha: 0.05                          # Jarque-Bera significance level (MATLAB default)
 
 # Bayesian comparison of Tables 5.10-5.11 and 6.8-6.9 (Sections 5.8.2, 6.6): the conventions
-# the thesis leaves implicit, set to the ones its own numbers settle (README, "Bayesian
+# the thesis leaves implicit, set to the ones its own numbers settle (docs/statistics.md, "Bayesian
 # conventions"; the ledger's section of that name). Table 6.8's conflicts row is reproduced
 # digit for digit only by the per-participant means left unscaled, runs 1, and "Model is
 # better" = P(model - other > ROPE); that label also fits the order of every Table 5.10 tail.
@@ -157,7 +157,7 @@ bayes:
          collaboration: 0.1, interaction: 0.1, robot_perception: 0.1, acting: 0.1}
   lower_is_better: []                 # no measure reads the lower tail as "better"
   # Per thesis table, keys that replace the ones above for that table. Table 5.10's printed
-  # tails imply the data it tested (README, "Bayesian conventions"): the completion times
+  # tails imply the data it tested (docs/statistics.md, "Bayesian conventions"): the completion times
   # divided by 1000 (implied divisor 1000.25, 996 to 1004 over the printed digits) and the
   # task shares unscaled (1.07, 0.89 to 1.25); a maximum fits neither.
   tables:

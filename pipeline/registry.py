@@ -1,7 +1,7 @@
 """The registry of exhibits (pipeline/registry.yaml): the single list rules come from.
 
 Every thesis table and figure the pipeline builds has one entry; Snakemake's rules, their
-targets, the report's order and the README's exhibit list are generated from it.
+targets, the report's order and the exhibit list of docs/exhibits.md are generated from it.
 """
 
 from __future__ import annotations
@@ -120,7 +120,7 @@ def run_options(exhibit: Mapping, config: Mapping) -> dict:
 
 
 def markdown_list() -> str:
-    """Every exhibit with its target and its other files, as the README's table."""
+    """Every exhibit with its target and its other files, as docs/exhibits.md's table."""
     rows = ["| Exhibit | Target | Also written (under reports/) |", "| --- | --- | --- |"]
     for exhibit_id, found in (tables() | figures()).items():
         files = outputs(found)

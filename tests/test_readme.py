@@ -1,22 +1,22 @@
-"""The README's code example runs and does what it says."""
+"""The README and docs: the DNF example runs, the exhibit list is current, links resolve."""
 
 import re
 
 from tests.conftest import ROOT
 
 
-def test_readme_python_example_runs():
-    text = (ROOT / "README.md").read_text()
+def test_the_dnf_example_runs():
+    text = (ROOT / "docs" / "dnf_core.md").read_text()
     (code,) = re.findall(r"```python\n(.*?)```", text, re.S)
     namespace: dict = {}
     exec(code, namespace)
     assert namespace["trace"]["u.activation"].shape == (4, 1, 1, 40, 60)
 
 
-def test_readme_lists_every_registry_exhibit():
+def test_the_docs_list_every_registry_exhibit():
     from pipeline import registry
 
-    text = (ROOT / "README.md").read_text()
+    text = (ROOT / "docs" / "exhibits.md").read_text()
     listed = text.split("<!-- exhibits:start -->\n")[1].split("<!-- exhibits:end -->")[0]
     assert listed == registry.markdown_list()
 

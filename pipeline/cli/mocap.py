@@ -27,7 +27,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="C3D files or Vicon marker CSVs -> the motion logs' samples.parquet",
         description="Read each trial a manifest lists, convert its wrist marker to metres in "
         "the table frame at the pipeline's sampling rate, check it against the samples "
-        "schema and write samples.parquet (README: 'Motion capture from other labs').",
+        "schema and write samples.parquet (docs/real_data.md: 'Motion capture from other labs').",
     )
     p.add_argument(
         "--manifest",

@@ -36,5 +36,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("configs", nargs="+", help="e.g. config/config.yaml config/test.yaml")
     p.set_defaults(func=_check_config)
 
-    p = sub.add_parser("exhibits", help="every registry exhibit and its target (README table)")
+    p = sub.add_parser("exhibits", help="every registry exhibit and its target (docs/exhibits.md)")
     p.set_defaults(func=_exhibits)

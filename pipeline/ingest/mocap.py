@@ -3,7 +3,7 @@
 Two sources: C3D files (read with the maintained ``c3d`` package) and the marker CSV that
 Vicon Nexus exports ("Trajectories": a rate line, a marker-name line, a Frame/Sub Frame/X/Y/Z
 line and a units line). Each trial's wrist marker is converted to the project's conventions
-(README, "Motion logs"): metres from the file's declared units, the table frame (origin at
+(docs/real_data.md, "Motion logs"): metres from the file's declared units, the table frame (origin at
 the table centre, x along the table) from the lab frame by an origin and a rotation about the
 vertical, seconds from the first frame, and the sampling rate the pipeline expects
 (``motion.rate_hz``) by resampling. Frames where the marker was lost stay NaN.

@@ -12,7 +12,7 @@ default-resources:
   mem_mb: 4000
 set-resources:
   fit_policy:
-    runtime: 240       # a thesis-profile fit of one model (see README, Chapter 4)
+    runtime: 240       # a thesis-profile fit of one model (see docs/chapter4.md)
     mem_mb: 8000
     cpus_per_task: 2
   fit_negotiation:
