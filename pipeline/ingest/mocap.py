@@ -3,10 +3,10 @@
 Two sources: C3D files (read with the maintained ``c3d`` package) and the marker CSV that
 Vicon Nexus exports ("Trajectories": a rate line, a marker-name line, a Frame/Sub Frame/X/Y/Z
 line and a units line). Each trial's wrist marker is converted to the project's conventions
-(docs/real_data.md, "Motion logs"): metres from the file's declared units, the table frame (origin at
-the table centre, x along the table) from the lab frame by an origin and a rotation about the
-vertical, seconds from the first frame, and the sampling rate the pipeline expects
-(``motion.rate_hz``) by resampling. Frames where the marker was lost stay NaN.
+(docs/real_data.md, "Motion logs"): metres from the file's declared units, the table frame
+(origin at the table centre, x along the table) from the lab frame by an origin and a
+rotation about the vertical, seconds from the first frame, and the sampling rate the
+pipeline expects (``motion.rate_hz``) by resampling. Frames where the marker was lost stay NaN.
 """
 
 from __future__ import annotations
@@ -72,13 +72,28 @@ def _metres_per_unit(units: str, path: Path, where: str) -> float:
 
 
 def _marker_index(labels: list[str], marker: str, path: Path) -> int:
-    """The column of `marker`, matched with or without a "Subject:" prefix."""
-    names = [label.strip().split(":")[-1] for label in labels]
-    if marker not in names:
+    """The column of `marker`: a "Subject:Marker" label as written, or a bare marker name
+    when one subject alone has it (in a dyad both wrists may carry the same name, and
+    taking the first would import the other person's hand)."""
+    full = [label.strip() for label in labels]
+    if ":" in marker:
+        if marker in full:
+            return full.index(marker)
+        present = ", ".join(f for f in full if f)
+        raise InputError(f"{path}: no marker {marker!r}; the file has {present}")
+    names = [label.split(":")[-1] for label in full]
+    hits = [k for k, name in enumerate(names) if name == marker]
+    if not hits:
         raise InputError(
             f"{path}: no marker {marker!r}; the file has {', '.join(n for n in names if n)}"
         )
-    return names.index(marker)
+    if len(hits) > 1:
+        shared = ", ".join(full[k] for k in hits)
+        raise InputError(
+            f"{path}: marker {marker!r} is on several subjects ({shared}); name one as "
+            "Subject:Marker"
+        )
+    return hits[0]
 
 
 def read_c3d(path: Path | str, marker: str) -> Track:

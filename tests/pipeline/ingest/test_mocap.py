@@ -123,3 +123,32 @@ def test_bad_files_are_named_with_what_was_expected(tmp_path):
     (tmp_path / "other.csv").write_text("Frame,X\n1,2\n")
     with pytest.raises(InputError, match=r"other\.csv: line 1 .*'Trajectories' export"):
         read_vicon_csv(tmp_path / "other.csv", "RWRA")
+
+
+def _write_dyad_vicon(path):
+    """Two subjects whose right wrists share the marker name RWRA, P2 1 m further along x."""
+    lines = ["Trajectories", f"{RATE:g}", ",,P1:RWRA,,,P2:RWRA,,", "Frame,Sub Frame,X,Y,Z,X,Y,Z"]
+    lines.append(",,mm,mm,mm,mm,mm,mm")
+    for k, (x, y, z) in enumerate(_path_mm(np.arange(FRAMES))):
+        lines.append(f"{k + 1},0,{x:g},{y:g},{z:g},{x + 1000:g},{y:g},{z:g}")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_a_subject_marker_request_picks_that_subjects_track(tmp_path):
+    _write_dyad_vicon(tmp_path / "dyad.csv")
+    one = read_vicon_csv(tmp_path / "dyad.csv", "P1:RWRA").xyz
+    two = read_vicon_csv(tmp_path / "dyad.csv", "P2:RWRA").xyz
+    np.testing.assert_allclose(two[:, 0] - one[:, 0], 1.0)  # metres
+    with pytest.raises(InputError, match=r"no marker 'P3:RWRA'; the file has P1:RWRA, P2:RWRA"):
+        read_vicon_csv(tmp_path / "dyad.csv", "P3:RWRA")
+
+
+def test_a_marker_name_two_subjects_share_is_refused_not_guessed(tmp_path):
+    _write_dyad_vicon(tmp_path / "dyad.csv")
+    with pytest.raises(
+        InputError, match=r"marker 'RWRA' is on several subjects \(P1:RWRA, P2:RWRA\); name one"
+    ):
+        read_vicon_csv(tmp_path / "dyad.csv", "RWRA")
+    # one subject with the name: the bare name is enough
+    _write_vicon(tmp_path / "one.csv")
+    assert read_vicon_csv(tmp_path / "one.csv", "RWRA").xyz.shape == (FRAMES, 3)
