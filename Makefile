@@ -10,7 +10,7 @@ CORES ?= 2
 # scripts/run-pipeline makes a killed run resume without manual steps.
 SNAKEMAKE := SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --cores $(CORES) --logger hrc-console
 
-.PHONY: reproduce test env lint dry-run ci-run check-reproducible check-slurm jb-table bench bench-motion \
+.PHONY: reproduce test env lint dry-run ci-run check-reproducible check-browser check-slurm jb-table bench bench-motion \
   bench-fits bench-sessions clean
 
 $(STAMP): pyproject.toml requirements.lock
@@ -82,6 +82,15 @@ bench-fits: $(STAMP)  ## scoring a population (policy, layer); the GA beside IPO
 bench-sessions: $(STAMP)  ## closed-loop sessions batched against one at a time
 	$(BIN)/python -m benchmarks.bench_sessions
 
+# Debian's headless Chromium is installed when it is missing and make runs as root (CI,
+# a container); otherwise the check says it was skipped and how to install it.
+check-browser: $(STAMP)  ## reports/report.html in headless Chromium: errors, images, links, first screen
+	@command -v chromium-headless-shell > /dev/null || command -v chromium > /dev/null || \
+	  { [ "$$(id -u)" = 0 ] && command -v apt-get > /dev/null && \
+	    { DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends chromium-headless-shell > /dev/null 2>&1 || \
+	      { apt-get update -q > /dev/null 2>&1 && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends chromium-headless-shell > /dev/null 2>&1; }; }; } || true
+	$(BIN)/python -m pipeline check-browser reports/report.html --screenshot reports/first_screen.png
+
 clean:  ## remove generated outputs (not the environment)
 	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/claims.csv reports/ledger.md \
-	  reports/report.html reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop
+	  reports/report.html reports/first_screen.png reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop

@@ -47,6 +47,7 @@ COMMANDS = {
     "report": "report",
     "summary": "report",
     "check-report": "report",
+    "check-browser": "check_browser",
     "manifest": "tools",
     "check-config": "tools",
     "exhibits": "tools",
