@@ -220,7 +220,7 @@ tables:
     rule: closed_loop_exhibits
     label: "Closed-loop sessions: effects"
     reported: "none"
-    caption: "Effects of the closed-loop sessions (the fitted architecture as the robot) per experiment and objective measure, beside the thesis's: means, difference, Cohen's d and d_z, paired t and the thesis's ANOVA, and whether the direction agrees."
+    caption: "Effects of the closed-loop sessions (the fitted architecture as the robot) per experiment and objective measure, beside the thesis's: means, the difference with its 95% CI, Cohen's d and d_z, paired t and the thesis's ANOVA, and the finding at alpha of each side (the thesis's from its Appendix A p) and whether they agree."
   - id: table_closed_loop_decisions
     chapter: "5"
     rule: closed_loop_exhibits
