@@ -28,7 +28,7 @@ from dnf_core import cmaes, genetic
 from dnf_core.genetic import stall_count
 from pipeline import progress
 from pipeline.io import atomic_path
-from pipeline.streams import sequence
+from pipeline.seeds import sequence
 
 OPTIMISERS = {
     "ga": (genetic.GASettings, genetic.fit),

@@ -13,7 +13,7 @@ from pipeline.exhibits.power import target_power_table
 from pipeline.exhibits.render import write_table
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported
-from pipeline.streams import stream
+from pipeline.seeds import stream
 
 
 def _power(args: argparse.Namespace) -> None:

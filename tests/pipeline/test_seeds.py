@@ -3,7 +3,7 @@
 import numpy as np
 
 from pipeline.chapter4.optimise import fit_seed
-from pipeline.streams import stream
+from pipeline.seeds import stream
 
 
 def test_a_stream_is_reproducible_and_distinct_per_name_and_key():
