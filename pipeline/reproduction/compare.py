@@ -94,13 +94,26 @@ def compare(
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
 
 
-def calibrated_rows(targets: Mapping, table: str, simulated: tuple[str, ...] = ()) -> set[str]:
+def calibrated_rows(
+    targets: Mapping,
+    table: str,
+    simulated: tuple[str, ...] = (),
+    anova_of: tuple[str, str] | None = None,
+) -> set[str]:
     """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
     reproduces by construction: the keys of target entries that name that table, or the
-    rows such an entry lists, or every row where it lists the table among whole_tables.
+    rows such an entry lists, or every row where it lists the table among whole_tables;
+    and every row of a one-way ANOVA table of one measure (`anova_of`: experiment,
+    measure) whose per-condition distribution the cohort was calibrated to, since its SS,
+    MS, F and p follow from the per-condition means and SDs alone.
     `targets` is the synthetic calibration targets file; the objective measures of the
     `simulated` experiments come from closed-loop sessions instead, which are data, not
     calibration."""
+    if anova_of is not None:
+        experiment, measure = anova_of
+        calibrated = measure in (targets.get(experiment) or {})
+        if calibrated and not (experiment in simulated and measure in OBJECTIVE):
+            return {ALL_ROWS}
 
     def walk(node: Mapping, section: str | None = None):
         for key, value in node.items():

@@ -51,6 +51,28 @@ def test_every_calibrated_number_is_by_construction(reported, targets):
     assert len(six_three) == 48 and set(six_three.kind) == {"by-construction"}
 
 
+def test_an_anova_of_a_calibrated_measure_is_by_construction_and_of_sessions_data(
+    reported, targets
+):
+    """Appendix A's ANOVA of a measure follows from its per-condition means and SDs: where
+    the cohort was calibrated to them the table is by construction (A.4 even names its own
+    SS as the calibration's source); where the closed-loop sessions give the measure, data."""
+    for table, anova_of in (
+        ("A.1", ("exp1", "completion_time")),
+        ("A.4", ("exp1", "anthropomorphism")),
+    ):
+        rows = calibrated_rows(targets, table, anova_of=anova_of)
+        compared = compare(reported, table, _echo(reported, table), rows)
+        assert len(compared) >= 6 and set(compared.kind) == {"by-construction"}
+    sessions = calibrated_rows(targets, "A.1", ("exp1", "exp2"), ("exp1", "completion_time"))
+    compared = compare(reported, "A.1", _echo(reported, "A.1"), sessions)
+    assert set(compared.kind) == {"data"}  # the rule moves the rows: now they can fail
+    # a subjective measure stays calibrated under the closed loop (it has no mechanism there)
+    assert calibrated_rows(targets, "A.4", ("exp1",), ("exp1", "anthropomorphism")) == {"*"}
+    # a measure without calibration targets is data
+    assert calibrated_rows(targets, "A.1", anova_of=("exp1", "no_such_measure")) == set()
+
+
 def test_a_config_value_printed_in_a_table_is_a_setting_not_a_match(reported):
     for table in ("5.10", "6.8"):
         compared = compare(reported, table, _echo(reported, table))
