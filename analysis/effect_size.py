@@ -30,14 +30,20 @@ def _vector(x: Sequence[float] | np.ndarray, name: str) -> np.ndarray:
     return arr
 
 
-def cohens_d(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray) -> EffectSize:
-    """(mean x - mean y) / pooled SD, pooled SD = sqrt(((n1-1)s1^2 + (n2-1)s2^2)/(n1+n2-2))."""
+def pooled_sd(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray) -> float:
+    """sqrt(((n1-1)s1^2 + (n2-1)s2^2)/(n1+n2-2)): the SD Cohen's d divides by."""
     a, b = _vector(x, "x"), _vector(y, "y")
     pooled_var = ((a.size - 1) * a.var(ddof=1) + (b.size - 1) * b.var(ddof=1)) / (
         a.size + b.size - 2
     )
+    return float(np.sqrt(pooled_var))
+
+
+def cohens_d(x: Sequence[float] | np.ndarray, y: Sequence[float] | np.ndarray) -> EffectSize:
+    """(mean x - mean y) / pooled SD (see pooled_sd)."""
+    a, b = _vector(x, "x"), _vector(y, "y")
     return EffectSize(
-        value=float((a.mean() - b.mean()) / np.sqrt(pooled_var)),
+        value=float((a.mean() - b.mean()) / pooled_sd(a, b)),
         kind="d",
         denominator="pooled SD (n-1 weights)",
         n=(a.size, b.size),

@@ -21,6 +21,8 @@ import pandas as pd
 from scipy import stats
 from statsmodels.stats.power import TTestIndPower, TTestPower
 
+from analysis.effect_size import pooled_sd
+
 TESTS = ("anova", "paired t")
 
 
@@ -59,12 +61,6 @@ def _pairs(a: Sequence[float], b: Sequence[float]) -> np.ndarray:
     if pairs.shape[0] < 2 or not np.all(np.isfinite(pairs)):
         raise ValueError("power needs at least 2 participants with finite paired measures")
     return pairs
-
-
-def pooled_sd(a: Sequence[float], b: Sequence[float]) -> float:
-    """The SD Cohen's d divides by (equal n: the root mean of the two variances)."""
-    pairs = _pairs(a, b)
-    return float(np.sqrt(pairs.var(axis=0, ddof=1).mean()))
 
 
 def shifted_pairs(a: Sequence[float], b: Sequence[float], difference: float) -> np.ndarray:

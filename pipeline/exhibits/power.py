@@ -17,7 +17,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.power import TESTS, PowerCurve, pooled_sd, power_for_difference
+from analysis.effect_size import pooled_sd
+from analysis.power import TESTS, PowerCurve, power_for_difference
 from pipeline.constants import DESCRIPTIVE_TABLES, HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.errors import NoData
 from pipeline.exhibits.closed_loop import OBJECTIVE, thesis_difference

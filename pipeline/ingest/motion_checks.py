@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.errors import InputError
+from pipeline.ingest.motion import finite_wrist
 from pipeline.ingest.validation import rows_text
 
 TRACK = ["group", "trial", "agent"]
@@ -45,7 +46,7 @@ def check_participants(tables: Mapping[str, pd.DataFrame], paths: Mapping[str, P
     """Every listed participant has a tracked wrist sample and at least one pick: one without
     them would be counted in the demographics and fitted on nothing."""
     people, samples, picks = tables["participants"], tables["samples"], tables["picks"]
-    tracked = samples[samples[WRIST].notna().all(axis=1)]
+    tracked = samples[finite_wrist(samples)]
     keys = pd.MultiIndex.from_frame(people[["group", "role"]])
     problems = []
     for what, table, frame in (
@@ -66,7 +67,7 @@ def check_participants(tables: Mapping[str, pd.DataFrame], paths: Mapping[str, P
 
 def lost_shares(samples: pd.DataFrame) -> pd.Series:
     """Per track (group, trial, agent): the share of its samples without a wrist position."""
-    lost = samples[WRIST].isna().any(axis=1)
+    lost = pd.Series(~finite_wrist(samples), index=samples.index)
     return lost.groupby([samples[k] for k in TRACK], sort=True).mean()
 
 

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from statsmodels.stats.power import TTestIndPower, TTestPower
 
-from analysis.power import pooled_sd, power_for_difference, shifted_pairs
+from analysis.effect_size import pooled_sd
+from analysis.power import power_for_difference, shifted_pairs
 
 RESAMPLES = 4000
 MC_TOLERANCE = 0.035  # about 4.5 binomial SDs at power 0.5 and 4000 resamples

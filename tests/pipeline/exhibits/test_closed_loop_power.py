@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.power import pooled_sd
+from analysis.effect_size import pooled_sd
 from pipeline.constants import HRC_CONDITIONS
 from pipeline.exhibits.closed_loop import decisions_table
 from pipeline.exhibits.power import target_power_table, targets
