@@ -40,15 +40,9 @@ def _table(args: argparse.Namespace) -> None:
     targets = yaml.safe_load(Path(args.targets).read_text()) if args.targets else {}
     reported = read_reported(args.reported)
     keys = entry["reported"] if isinstance(entry["reported"], list) else [entry["reported"]]
-    measures = entry.get("measures", [])
-    anova_of = (
-        (entry["experiment"], measures[0])
-        if entry.get("builder") == "anova" and len(measures) == 1
-        else None
-    )
     simulated = tuple(args.simulated)
     compared = [
-        compare(reported, key, built.values, calibrated_rows(targets, key, simulated, anova_of))
+        compare(reported, key, built.values, calibrated_rows(targets, key, simulated, entry))
         for key in keys
     ]
     write_csv(args.comparison, pd.concat(compared, ignore_index=True))

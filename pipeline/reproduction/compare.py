@@ -14,9 +14,10 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import pandas as pd
 
+from pipeline.constants import HRC_CONDITIONS
 from pipeline.reproduction.match import agrees, by_truncation, tolerance
 
-ALL_ROWS = "*"  # in by_construction_rows: every row of the table
+ALL_ROWS = "*"  # in by_construction: every row of the table
 SETTING_COLUMNS = {"rope": "bayes.rope"}  # table columns that print a config value: its key
 COLUMNS = [
     "table",
@@ -38,13 +39,14 @@ def compare(
     reported: pd.DataFrame,
     table: str,
     values: pd.DataFrame,
-    by_construction_rows: Iterable[str] = (),
+    by_construction: Iterable[str | tuple[str, str]] = (),
 ) -> pd.DataFrame:
     """One row per reported cell of ``table`` the built values cover; verdict match /
-    differs / not-reported."""
+    differs / not-reported. `by_construction` names the cells the input fixes: a row's
+    measure (every column of its rows), a (measure, column) pair, or ALL_ROWS."""
     rows = reported[reported["table"] == table]
     merged = rows.merge(values, on=["row", "column"], how="left")
-    constructed = set(by_construction_rows)
+    constructed = set(by_construction)
     out = []
     for r in merged.itertuples(index=False):
         cut = False
@@ -81,7 +83,7 @@ def compare(
                 "kind": "setting"
                 if setting
                 else "by-construction"
-                if ALL_ROWS in constructed or r.row.split("/")[0] in constructed
+                if _fixed(constructed, r.row, r.column)
                 else "data",
             }
         )
@@ -91,6 +93,11 @@ def compare(
     return frame[frame["verdict"] != "not-recomputed"].reset_index(drop=True)
 
 
+def _fixed(constructed: set, row: str, column: str) -> bool:
+    measure = row.split("/")[0]
+    return bool({ALL_ROWS, measure, (measure, column)} & constructed)
+
+
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
 
 
@@ -98,22 +105,17 @@ def calibrated_rows(
     targets: Mapping,
     table: str,
     simulated: tuple[str, ...] = (),
-    anova_of: tuple[str, str] | None = None,
-) -> set[str]:
-    """Rows (measures, interview questions) whose numbers in `table` the synthetic cohort
-    reproduces by construction: the keys of target entries that name that table, or the
-    rows such an entry lists, or every row where it lists the table among whole_tables;
-    and every row of a one-way ANOVA table of one measure (`anova_of`: experiment,
-    measure) whose per-condition distribution the cohort was calibrated to, since its SS,
-    MS, F and p follow from the per-condition means and SDs alone.
-    `targets` is the synthetic calibration targets file; the objective measures of the
-    `simulated` experiments come from closed-loop sessions instead, which are data, not
-    calibration."""
-    if anova_of is not None:
-        experiment, measure = anova_of
-        calibrated = measure in (targets.get(experiment) or {})
-        if calibrated and not (experiment in simulated and measure in OBJECTIVE):
-            return {ALL_ROWS}
+    entry: Mapping | None = None,
+) -> set[str | tuple[str, str]]:
+    """Cells of `table` the synthetic cohort reproduces by construction (see `compare`).
+
+    `targets` is the synthetic calibration targets file. Fixed by it are: the rows
+    (measures, interview questions) of target entries that name that table, or the rows
+    such an entry lists, or every row where it lists the table among whole_tables; and,
+    for the registry `entry` that builds the table, what follows from a calibrated
+    measure's per-condition means and SDs alone (`_fixed_by_moments`). The objective
+    measures of the `simulated` experiments come from closed-loop sessions instead, which
+    are data, not calibration."""
 
     def walk(node: Mapping, section: str | None = None):
         for key, value in node.items():
@@ -127,7 +129,36 @@ def calibrated_rows(
                 yield ALL_ROWS
             yield from walk(value, section or key)
 
-    return set(walk(targets))
+    return set(walk(targets)) | _fixed_by_moments(targets, simulated, entry or {})
+
+
+def _fixed_by_moments(targets: Mapping, simulated: tuple[str, ...], entry: Mapping) -> set:
+    """What an exhibit computes from calibrated measures that their calibration fixes.
+
+    - a one-way ANOVA table of one measure (Appendix A): its SS, MS, F and p follow from
+      the per-condition means and SDs;
+    - Cohen's d with the pooled SD (Tables 5.1, 5.3, 5.6, 5.8) follows from them too;
+    - a Jarque-Bera row follows only from a measure pinned as a histogram (every value
+      given, as Table 5.13 pins Experiment 2's conflicts); a measure calibrated to a mean
+      and an SD keeps the sample's skewness and kurtosis free, so its JB rows can fail.
+    """
+    experiment = entry.get("experiment")
+    spec = (targets.get(experiment) or {}) if experiment else {}
+    calibrated = [
+        m
+        for m in entry.get("measures", [])
+        if m in spec and not (experiment in simulated and m in OBJECTIVE)
+    ]
+    builder = entry.get("builder")
+    if builder == "anova" and len(entry.get("measures", [])) == 1 and calibrated:
+        return {ALL_ROWS}
+    if builder != "normality_effect":
+        return set()
+    fixed: set = set()
+    for measure in calibrated:
+        pinned = all(isinstance(spec[measure].get(c), Mapping) for c in HRC_CONDITIONS[experiment])
+        fixed.add(measure if pinned else (measure, "cohen_d"))
+    return fixed
 
 
 def read_reported(path) -> pd.DataFrame:

@@ -170,7 +170,7 @@ def test_verdicts():
         columns=["row", "column", "value"],
     )
     reported["bound"] = ""
-    out = compare(reported, "T", values, by_construction_rows={"m"}).set_index(["row", "column"])
+    out = compare(reported, "T", values, by_construction={"m"}).set_index(["row", "column"])
     assert out.loc[("m", "mean"), "verdict"] == "match"  # on the rounding boundary
     assert out.loc[("m", "sd"), "verdict"] == "differs"
     assert out.loc[("m/a", "jb_p"), "verdict"] == "match"  # both clamped

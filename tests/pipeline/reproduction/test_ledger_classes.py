@@ -57,20 +57,79 @@ def test_an_anova_of_a_calibrated_measure_is_by_construction_and_of_sessions_dat
     """Appendix A's ANOVA of a measure follows from its per-condition means and SDs: where
     the cohort was calibrated to them the table is by construction (A.4 even names its own
     SS as the calibration's source); where the closed-loop sessions give the measure, data."""
-    for table, anova_of in (
-        ("A.1", ("exp1", "completion_time")),
-        ("A.4", ("exp1", "anthropomorphism")),
-    ):
-        rows = calibrated_rows(targets, table, anova_of=anova_of)
+    for table, measure in (("A.1", "completion_time"), ("A.4", "anthropomorphism")):
+        rows = calibrated_rows(targets, table, entry=_anova("exp1", measure))
         compared = compare(reported, table, _echo(reported, table), rows)
         assert len(compared) >= 6 and set(compared.kind) == {"by-construction"}
-    sessions = calibrated_rows(targets, "A.1", ("exp1", "exp2"), ("exp1", "completion_time"))
+    sessions = calibrated_rows(targets, "A.1", ("exp1", "exp2"), _anova("exp1", "completion_time"))
     compared = compare(reported, "A.1", _echo(reported, "A.1"), sessions)
     assert set(compared.kind) == {"data"}  # the rule moves the rows: now they can fail
     # a subjective measure stays calibrated under the closed loop (it has no mechanism there)
-    assert calibrated_rows(targets, "A.4", ("exp1",), ("exp1", "anthropomorphism")) == {"*"}
+    assert calibrated_rows(targets, "A.4", ("exp1",), _anova("exp1", "anthropomorphism")) == {"*"}
     # a measure without calibration targets is data
-    assert calibrated_rows(targets, "A.1", anova_of=("exp1", "no_such_measure")) == set()
+    assert calibrated_rows(targets, "A.1", entry=_anova("exp1", "no_such_measure")) == set()
+
+
+def _anova(experiment: str, measure: str) -> dict:
+    return {"builder": "anova", "experiment": experiment, "measures": [measure]}
+
+
+TABLE_5_6 = {
+    "builder": "normality_effect",
+    "experiment": "exp2",
+    "measures": ["robot_task_share", "completion_time", "conflicts"],
+}
+
+
+def test_cohens_d_of_calibrated_measures_and_jb_of_pinned_counts_are_by_construction(
+    reported, targets
+):
+    """Table 5.6: the pooled-SD d of every calibrated measure follows from its means and
+    SDs; the Jarque-Bera rows follow only for the conflicts, whose every value Table 5.13
+    pins. Time and share keep a free shape, so their JB rows stay data (they can fail)."""
+    cells = calibrated_rows(targets, "5.6", entry=TABLE_5_6)
+    kinds = compare(reported, "5.6", _echo(reported, "5.6"), cells).set_index(["row", "column"])
+    kind = kinds["kind"]
+    assert kind[("conflicts", "cohen_d")] == "by-construction"
+    assert kind[("conflicts/negotiation", "jb_p")] == "by-construction"
+    assert kind[("completion_time", "cohen_d")] == "by-construction"
+    assert kind[("completion_time/wizard", "jb_p")] == "data"
+    assert kind[("robot_task_share/negotiation", "jb_p")] == "data"
+    # under the closed loop the objective measures are the sessions': every row can fail
+    sessions = calibrated_rows(targets, "5.6", ("exp2",), TABLE_5_6)
+    compared = compare(reported, "5.6", _echo(reported, "5.6"), sessions)
+    assert set(compared.kind) == {"data"}
+    # the same conflicts given as a mean and an SD leave their shape free: JB moves to data
+    loose = {**targets, "exp2": {**targets["exp2"], "conflicts": targets["exp2"]["completion_time"]}}
+    assert ("conflicts", "cohen_d") in calibrated_rows(loose, "5.6", entry=TABLE_5_6)
+    assert "conflicts" not in calibrated_rows(loose, "5.6", entry=TABLE_5_6)
+
+
+def test_the_rule_agrees_with_what_reseeding_the_cohort_moves(targets):
+    """What the rule calls fixed does not move when the synthetic cohort is drawn again
+    with another seed; what it leaves as data does (so it could fail)."""
+    import numpy as np
+
+    from analysis.effect_size import cohens_d
+    from analysis.normality import jarque_bera
+    from pipeline.constants import HRC_CONDITIONS
+    from pipeline.synthetic.hrc import participant_summaries
+
+    def statistics(seed: int) -> dict:
+        values = participant_summaries(
+            targets["exp2"], HRC_CONDITIONS["exp2"], 40, 0.5, np.random.default_rng(seed)
+        )
+        return {
+            m: (cohens_d(v[:, 0], v[:, 1]).value, jarque_bera(v[:, 0]).statistic)
+            for m, v in values.items()
+            if m in TABLE_5_6["measures"]
+        }
+
+    first, second = statistics(1), statistics(2)
+    for measure in TABLE_5_6["measures"]:
+        assert first[measure][0] == pytest.approx(second[measure][0], abs=1e-3), measure
+    assert first["conflicts"][1] == pytest.approx(second["conflicts"][1], abs=1e-12)
+    assert first["completion_time"][1] != pytest.approx(second["completion_time"][1], abs=1e-3)
 
 
 def test_a_config_value_printed_in_a_table_is_a_setting_not_a_match(reported):
