@@ -225,7 +225,7 @@ def build(
             chapters.append({"name": name, "tables": items})
     summary = ledger_module.summary(ledger).reset_index()
     inconsistent = ledger_module.inconsistencies(ledger)
-    dz = ledger_module.dz_diagnostics(ledger_module.ledger_reported(ledger))
+    dz = ledger_module.dz_diagnostics(ledger)
     provenance = {
         "commit": _commit(Path.cwd()),
         "config": html.escape(yaml.safe_dump(config, sort_keys=False)),

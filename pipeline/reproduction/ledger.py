@@ -289,12 +289,18 @@ def markdown(ledger: pd.DataFrame, data_label: str, claims: pd.DataFrame | None 
         "",
         counts.to_markdown(index=False),
         "",
-        "## If the printed Cohen's d were the paired d_z",
+        "## Cohen's d: the pooled-SD d or the paired d_z?",
         "",
-        "The within-subject correlation r each printed d would need as d_z = mean difference / "
-        "SD of differences (SD(diff)^2 = s1^2 + s2^2 - 2 r s1 s2); |r| > 1 is impossible.",
+        "Each printed d read both ways. As the pooled-SD d it is checked against its most "
+        "precise printed source (Appendix A's F where one is printed, else the two-decimal "
+        "SDs, whose coarseness admits ds the F excludes). As d_z = mean difference / SD of differences (SD(diff)^2 = s1^2 + s2^2 - 2 r "
+        "s1 s2) it needs a within-subject r, which no table prints: a d_z reading is "
+        "possible for |r| <= 1 but never a match, because any printed d above half the "
+        "pooled d fits some r. The last column is the reading the numbers admit: d where "
+        "the pooled d matches; d_z with the r it needs where only that fits; neither where "
+        "no r in [-1, 1] gives the printed value.",
         "",
-        _table(dz_diagnostics(ledger_reported(ledger))),
+        _table(dz_diagnostics(ledger)),
         "",
         "## Means and SDs no data can give",
         "",
@@ -430,9 +436,60 @@ def ledger_reported(ledger: pd.DataFrame) -> dict[tuple, tuple[float, float]]:
     }
 
 
-def dz_diagnostics(known: dict) -> pd.DataFrame:
-    """Implied within-subject r of each printed d read as d_z (see analysis.consistency)."""
+def dz_diagnostics(ledger: pd.DataFrame) -> pd.DataFrame:
+    """Which reading of each printed Cohen's d the thesis's numbers admit: the pooled-SD d
+    (checked against its most precise printed source, Appendix A's F where there is one)
+    or the paired d_z, which needs a within-subject r in [-1, 1] (analysis.consistency)."""
+    known = ledger_reported(ledger)
     rows = []
+    for d_table, measure, r in _implied_correlations(known):
+        source, pooled, matches = _pooled_d_check(ledger, d_table, measure)
+        possible = -1 <= r <= 1
+        if matches:
+            reading = "d"
+        elif possible:
+            reading = f"d_z, if r = {r:.2f}"
+        else:
+            reading = "neither"
+        rows.append(
+            {
+                "table": d_table,
+                "measure": measure,
+                "printed d": f"{known[(d_table, measure, 'cohen_d')][0]:g}",
+                "pooled d (most precise source)": f"{pooled:.4f} ({source})" if source else "",
+                "pooled d matches": "yes" if matches else "no",
+                "implied r": f"{r:.3f}",
+                "d_z possible": "yes" if possible else "no",
+                "reading the numbers admit": reading,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _pooled_d_check(ledger: pd.DataFrame, table: str, measure: str) -> tuple[str, float, bool]:
+    """The derived pooled-SD d check of a printed d from its most precise source (an F
+    before two-decimal SDs): that source, its d, and whether it matches. A coarser
+    source's match is not counted: two-decimal SDs admit ds the F excludes."""
+    checks = ledger[
+        (ledger.kind == "derived")
+        & (ledger.table == table)
+        & (ledger.row == measure)
+        & (ledger.column == "cohen_d")
+        & ledger.method.str.startswith("pooled-SD d")
+    ]
+    if checks.empty:
+        return "", np.nan, False
+    best = checks.assign(from_f=checks.method.str.endswith("F")).sort_values(
+        "from_f", ascending=False, kind="stable"
+    )
+    first = best.iloc[0]
+    source = first.method.removeprefix("pooled-SD d from ")
+    return source, float(first.recomputed), first.verdict == "match"
+
+
+def _implied_correlations(known: dict):
+    """(table, measure, r) for each printed d with the means and SDs (or Appendix A's SS)
+    that give the r at which the d would be a paired d_z."""
     for d_table, source, conditions, measures in DZ_SOURCES:
         for measure in measures:
             d = known.get((d_table, measure, "cohen_d"))
@@ -442,16 +499,7 @@ def dz_diagnostics(known: dict) -> pd.DataFrame:
             if d is None or any(v is None for v in stats_):
                 continue
             (m1, _), (s1, _), (m2, _), (s2, _) = stats_
-            r = implied_correlation(d[0], m1 - m2, s1, s2)
-            rows.append(
-                {
-                    "table": d_table,
-                    "measure": measure,
-                    "printed d": f"{d[0]:g}",
-                    "implied r": f"{r:.3f}",
-                    "possible": "yes" if -1 <= r <= 1 else "no",
-                }
-            )
+            yield d_table, measure, implied_correlation(d[0], m1 - m2, s1, s2)
     for measure, anova in EXP1_SUBJECTIVE_ANOVA.items():
         d = known.get(("5.3", measure, "cohen_d"))
         total, error = known.get((anova, "Total", "SS")), known.get((anova, "Error", "SS"))
@@ -459,17 +507,7 @@ def dz_diagnostics(known: dict) -> pd.DataFrame:
             continue
         diff = np.sqrt((total[0] - error[0]) / 20)  # SS_Columns = 20 diff^2 for 40 + 40
         sd = np.sqrt(error[0] / DF_ERROR)
-        r = implied_correlation(d[0], diff, sd, sd)
-        rows.append(
-            {
-                "table": "5.3",
-                "measure": measure,
-                "printed d": f"{d[0]:g}",
-                "implied r": f"{r:.3f}",
-                "possible": "yes" if -1 <= r <= 1 else "no",
-            }
-        )
-    return pd.DataFrame(rows)
+        yield "5.3", measure, implied_correlation(d[0], diff, sd, sd)
 
 
 def granularity_diagnostics(ledger: pd.DataFrame) -> pd.DataFrame:

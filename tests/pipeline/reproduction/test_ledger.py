@@ -6,6 +6,7 @@ import pytest
 
 from analysis import anova1
 from pipeline.reproduction import ledger
+from pipeline.reproduction.compare import COLUMNS as COMPARISON_COLUMNS
 from pipeline.reproduction.compare import read_reported
 from tests.conftest import ROOT
 
@@ -71,18 +72,35 @@ def test_printed_bound_is_an_inequality():
     assert table.loc["time_per_block_no_negotiation", "verdict"] == "differs"
 
 
-def test_impossible_implied_correlation():
-    known = {
-        ("5.1", "completion_time", "cohen_d"): (0.4234, 5e-5),
-        ("5.2", "completion_time", "negotiation/mean"): (440.2, 0.05),
-        ("5.2", "completion_time", "negotiation/sd"): (64.18, 0.005),
-        ("5.2", "completion_time", "no_negotiation/mean"): (495.8, 0.05),
-        ("5.2", "completion_time", "no_negotiation/sd"): (57.78, 0.005),
-    }
-    table = ledger.dz_diagnostics(known)
-    row = table.iloc[0]
+def _d_reading(reported, printed: str | None = None) -> pd.Series:
+    """Table 5.1's time row of the d readings, with its printed d replaced if given."""
+    if printed is not None:
+        reported = reported.copy()
+        cell = (
+            (reported.table == "5.1")
+            & (reported.row == "completion_time")
+            & (reported.column == "cohen_d")
+        )
+        reported.loc[cell, ["printed", "value"]] = [printed, float(printed)]
+    table = ledger.dz_diagnostics(ledger.build(reported, pd.DataFrame(columns=COMPARISON_COLUMNS)))
+    return table.set_index(["table", "measure"]).loc[("5.1", "completion_time")]
+
+
+def test_each_printed_d_is_read_as_d_and_as_d_z():
+    reported = read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
+    # printed 0.4234: A.1's F = 17.03 gives the pooled d 0.9228, and as d_z it needs
     # SD(diff) = 55.6 / 0.4234 = 131.3 > 64.18 + 57.78 = 121.96: no correlation allows it
-    assert row["possible"] == "no" and float(row["implied r"]) < -1
+    row = _d_reading(reported)
+    assert row["pooled d (most precise source)"].startswith("0.9228 (Table A.1's F)")
+    assert row["d_z possible"] == "no" and float(row["implied r"]) < -1
+    assert row["reading the numbers admit"] == "neither"
+    # planted: the F's own d is read as d
+    assert _d_reading(reported, "0.9228")["reading the numbers admit"] == "d"
+    # planted: a d above the pooled d fits only as a d_z, with the r it needs
+    planted = _d_reading(reported, "1.5000")
+    assert planted["pooled d matches"] == "no"
+    r = float(planted["implied r"])
+    assert 0.5 < r < 1 and planted["reading the numbers admit"] == f"d_z, if r = {r:.2f}"
 
 
 def test_thesis_ledger_finds_the_known_inconsistencies():
