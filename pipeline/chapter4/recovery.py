@@ -8,7 +8,7 @@ people decide with that field (`pipeline.synthetic.field_decider`: sensory noise
 wrist they sense, the simulator's motor noise), the same pipeline derives the fitting input
 and the same optimiser fits it from the search box. Recorded per set: the true and the
 recovered parameters and their training errors (a fit that ends above the generating set's
-own error has not converged: `pipeline.exhibits.recovery`), the fitted model's accuracy
+own error has not converged: `pipeline.exhibits.chapter4.recovery`), the fitted model's accuracy
 beside the generating model's own on the same trials (the ceiling: a person decides at reach
 onset, the label is the next grasp), and, per parameter, how much the training error rises
 when that parameter alone moves away from its true value (a flat profile: the data cannot

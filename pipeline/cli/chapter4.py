@@ -16,15 +16,15 @@ from pipeline.chapter4.reference import provenance_note, read_shipped
 from pipeline.chapter4.result import FitResult, read_fits
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
-from pipeline.exhibits.ann import ann_tables
-from pipeline.exhibits.chapter4 import (
+from pipeline.exhibits.chapter4.figures import conflicts_figure, kernel_shapes, model_figures
+from pipeline.exhibits.chapter4.networks import ann_tables
+from pipeline.exhibits.chapter4.tables import (
     LAYER_LABELS,
     chapter4_tables,
     table_4_1,
     table_4_2,
     table_4_3,
 )
-from pipeline.exhibits.chapter4_figures import conflicts_figure, kernel_shapes, model_figures
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
 from pipeline.ingest.motion import read_validated_logs

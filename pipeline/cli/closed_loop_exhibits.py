@@ -10,10 +10,10 @@ from pathlib import Path
 
 import pandas as pd
 
-from pipeline.exhibits.closed_loop import decisions_table, effects_table
+from pipeline.exhibits.closed_loop.figures import animate_session, busiest_moment, session_snapshot
+from pipeline.exhibits.closed_loop.tables import decisions_table, effects_table
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
-from pipeline.exhibits.session_figures import animate_session, busiest_moment, session_snapshot
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported
 

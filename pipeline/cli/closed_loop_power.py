@@ -9,7 +9,7 @@ from pathlib import Path
 import pandas as pd
 
 from pipeline.cli.arguments import json_value
-from pipeline.exhibits.power import target_power_table
+from pipeline.exhibits.closed_loop.power import target_power_table
 from pipeline.exhibits.render import write_table
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported

@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from pipeline.exhibits.chapter4.motion import cohort_summary, demographics_summary
+from pipeline.exhibits.chapter4.motion_figures import trial_top_view
 from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.motion import cohort_summary, demographics_summary
-from pipeline.exhibits.motion_figures import trial_top_view
 from pipeline.exhibits.render import write_table
 from pipeline.ingest.motion import read_validated_logs
 from pipeline.task_geometry import CONDITIONS, EXPERIMENTS

@@ -7,8 +7,8 @@ import argparse
 import json
 from pathlib import Path
 
+from pipeline.exhibits.chapter4.recovery import parameter_table, recovery_figure, recovery_table
 from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.recovery import parameter_table, recovery_figure, recovery_table
 from pipeline.exhibits.render import write_table
 
 

@@ -10,9 +10,9 @@ import numpy as np
 import pandas as pd
 
 from pipeline.cli.arguments import json_value
+from pipeline.exhibits.closed_loop.rope_sensitivity import rope_curves, rope_figure, rope_table
 from pipeline.exhibits.figure_files import save_figure
 from pipeline.exhibits.render import write_table
-from pipeline.exhibits.rope_sensitivity import rope_curves, rope_figure, rope_table
 from pipeline.measures.hrc import objective_measures
 
 WIDTHS = np.round(np.linspace(0.005, 0.5, 100), 4)

@@ -7,15 +7,18 @@ from collections.abc import Callable, Mapping
 import pandas as pd
 
 from pipeline.constants import HRC_CONDITIONS
-from pipeline.exhibits import chapter5, chapter6
+from pipeline.exhibits.appendix_a import tables as appendix_a
+from pipeline.exhibits.chapter5 import bayes
+from pipeline.exhibits.chapter5 import tables as chapter5
+from pipeline.exhibits.chapter6 import tables as chapter6
 from pipeline.exhibits.table import BuiltTable, MissingPrecision
 from pipeline.measures.hrc import require_experiment
 
 BUILDERS: Mapping[str, Callable[..., BuiltTable]] = {
-    "anova": chapter5.anova,
+    "anova": appendix_a.anova,
     "attitudes": chapter5.attitudes,
-    "bayes_estimation": chapter5.bayes_estimation,
-    "bayes_rope": chapter5.bayes_rope,
+    "bayes_estimation": bayes.bayes_estimation,
+    "bayes_rope": bayes.bayes_rope,
     "conflict_counts": chapter5.conflict_counts,
     "conflict_proportions": chapter5.conflict_proportions,
     "descriptives": chapter5.descriptives,

@@ -292,13 +292,13 @@ def markdown(ledger: pd.DataFrame, data_label: str, claims: pd.DataFrame | None 
         "## Cohen's d: the pooled-SD d or the paired d_z?",
         "",
         "Each printed d read both ways. As the pooled-SD d it is checked against its most "
-        "precise printed source (Appendix A's F where one is printed, else the two-decimal "
-        "SDs, whose coarseness admits ds the F excludes). As d_z = mean difference / SD of differences (SD(diff)^2 = s1^2 + s2^2 - 2 r "
-        "s1 s2) it needs a within-subject r, which no table prints: a d_z reading is "
-        "possible for |r| <= 1 but never a match, because any printed d above half the "
-        "pooled d fits some r. The last column is the reading the numbers admit: d where "
-        "the pooled d matches; d_z with the r it needs where only that fits; neither where "
-        "no r in [-1, 1] gives the printed value.",
+        "precise printed source (Appendix A's F where one is printed, else the two-decimal SDs,"
+        " whose coarseness admits ds the F excludes). As d_z = mean difference / SD of "
+        "differences (SD(diff)^2 = s1^2 + s2^2 - 2 r s1 s2) it needs a within-subject r, which "
+        "no table prints: a d_z reading is possible for |r| <= 1 but never a match, because any"
+        " printed d above half the pooled d fits some r. The last column is the reading the "
+        "numbers admit: d where the pooled d matches; d_z with the r it needs where only that "
+        "fits; neither where no r in [-1, 1] gives the printed value.",
         "",
         _table(dz_diagnostics(ledger)),
         "",

@@ -15,7 +15,7 @@ from pipeline.chapter4.ann_features import sample_features, sample_rows, windows
 from pipeline.chapter4.fit import accuracy_summary, split_groups
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.cli.main import main
-from pipeline.exhibits.ann import table_4_4
+from pipeline.exhibits.chapter4.networks import table_4_4
 from pipeline.ingest.motion import TABLES, write_parquet
 from pipeline.reproduction.compare import compare, read_reported
 from pipeline.synthetic.motion import MotionSettings, simulate_motion

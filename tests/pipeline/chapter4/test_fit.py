@@ -16,7 +16,7 @@ from pipeline.chapter4.fit import (
 )
 from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.scenes import TrialIndex, build_scenes, colour_shortlist
-from pipeline.exhibits.chapter4 import table_4_1
+from pipeline.exhibits.chapter4.tables import table_4_1
 from pipeline.measures.motion import downsample, next_block_labels
 from pipeline.reproduction.compare import compare, read_reported
 from pipeline.synthetic.motion import MotionSettings, simulate_motion
@@ -261,7 +261,7 @@ def test_table_4_1_shows_each_kind_of_sample_and_the_fields_regime(root):
 
 
 def test_table_4_2_marks_a_value_on_a_bound_of_its_search_box():
-    from pipeline.exhibits.chapter4 import table_4_2
+    from pipeline.exhibits.chapter4.tables import table_4_2
 
     box = {p: [0.0, 10.0] for p in ("tau", "h", "c_e", "s_e", "c_i", "s_i", "beta", "c_gi", "s_w")}
     fit = _fit({"train": (70.0, 3.0)})
@@ -272,7 +272,7 @@ def test_table_4_2_marks_a_value_on_a_bound_of_its_search_box():
 
 
 def test_table_4_3_puts_the_predicted_conflicts_beside_the_logs(root):
-    from pipeline.exhibits.chapter4 import table_4_3
+    from pipeline.exhibits.chapter4.tables import table_4_3
 
     reported = read_reported(root / "data/reported/thesis_numbers.csv")
     acc = {"train": _cell(40.0, 3.0), "test": _cell(45.0, 3.0), "all": _cell(44.0, 3.0)}

@@ -102,7 +102,7 @@ def _record(k, true_error, fitted_error, recovered_shift=0.0, depth=0.05):
 
 
 def test_a_fit_above_the_generating_sets_own_error_is_called_unconverged():
-    from pipeline.exhibits.recovery import converged, parameter_table, recovery_table
+    from pipeline.exhibits.chapter4.recovery import converged, parameter_table, recovery_table
 
     good, planted = _record(1, 0.30, 0.295), _record(2, 0.30, 0.35, recovered_shift=0.4)
     assert converged(good) and not converged(planted)

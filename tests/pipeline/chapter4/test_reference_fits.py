@@ -79,7 +79,7 @@ def test_figs_4_3_to_4_5_of_the_shipped_fits_show_one_peak_or_none(cohort):
     one block above threshold or none, never several (the panel title says 'undecided')."""
     import matplotlib.pyplot as plt
 
-    from pipeline.exhibits.chapter4_figures import model_figures
+    from pipeline.exhibits.chapter4.figures import model_figures
 
     _, fits = read_shipped(SHIPPED)
     settings = _settings()

@@ -15,7 +15,10 @@ from tests.conftest import ROOT
         ("pipeline.cli.fit_negotiation", {"pipeline/chapter4/reference.py"}),
         # a policy fit does not run the negotiation layer: an edit there leaves it alone
         ("pipeline.cli.fit_policy", {"dnf_core/negotiation.py", "pipeline/chapter4/layer_fit.py"}),
-        ("pipeline.cli.recovery", {"pipeline/registry.yaml", "pipeline/exhibits/recovery.py"}),
+        (
+            "pipeline.cli.recovery",
+            {"pipeline/registry.yaml", "pipeline/exhibits/chapter4/recovery.py"},
+        ),
     ],
 )
 def test_a_fit_step_does_not_reach_the_exhibits_or_the_reference_fits(module, foreign):

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.constants import HRC_CONDITIONS
-from pipeline.exhibits.closed_loop import effects_table
+from pipeline.exhibits.closed_loop.tables import effects_table
 from pipeline.reproduction.compare import read_reported
 from tests.conftest import ROOT
 

@@ -6,8 +6,8 @@ import pytest
 
 from analysis.effect_size import pooled_sd
 from pipeline.constants import HRC_CONDITIONS
-from pipeline.exhibits.closed_loop import decisions_table
-from pipeline.exhibits.power import target_power_table, targets
+from pipeline.exhibits.closed_loop.power import target_power_table, targets
+from pipeline.exhibits.closed_loop.tables import decisions_table
 from pipeline.measures.hrc import paired_values
 from pipeline.reproduction.compare import read_reported
 from tests.conftest import ROOT

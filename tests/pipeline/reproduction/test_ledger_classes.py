@@ -100,7 +100,10 @@ def test_cohens_d_of_calibrated_measures_and_jb_of_pinned_counts_are_by_construc
     compared = compare(reported, "5.6", _echo(reported, "5.6"), sessions)
     assert set(compared.kind) == {"data"}
     # the same conflicts given as a mean and an SD leave their shape free: JB moves to data
-    loose = {**targets, "exp2": {**targets["exp2"], "conflicts": targets["exp2"]["completion_time"]}}
+    loose = {
+        **targets,
+        "exp2": {**targets["exp2"], "conflicts": targets["exp2"]["completion_time"]},
+    }
     assert ("conflicts", "cohen_d") in calibrated_rows(loose, "5.6", entry=TABLE_5_6)
     assert "conflicts" not in calibrated_rows(loose, "5.6", entry=TABLE_5_6)
 

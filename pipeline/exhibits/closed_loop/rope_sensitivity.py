@@ -18,8 +18,8 @@ import pandas as pd  # noqa: E402
 from analysis.bayesian import correlated_ttest, normalise  # noqa: E402
 from pipeline.constants import MEASURE_LABELS  # noqa: E402
 from pipeline.errors import NoData  # noqa: E402
-from pipeline.exhibits.chapter5 import normalisation_of  # noqa: E402
-from pipeline.exhibits.closed_loop import OBJECTIVE  # noqa: E402
+from pipeline.exhibits.chapter5.bayes import normalisation_of  # noqa: E402
+from pipeline.exhibits.closed_loop.tables import OBJECTIVE  # noqa: E402
 from pipeline.exhibits.table import BuiltTable, long_values  # noqa: E402
 from pipeline.measures.hrc import paired_values  # noqa: E402
 

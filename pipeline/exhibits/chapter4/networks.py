@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from pipeline.exhibits.chapter4 import Fits, over_replicates, percent, printed_cell, sd_cell
+from pipeline.exhibits.chapter4.tables import Fits, over_replicates, percent, printed_cell, sd_cell
 from pipeline.exhibits.table import BuiltTable, long_values, spec_for
 
 NETWORK_LABELS = {"mlp": "MLP", "lstm": "RNN (LSTM)"}

@@ -1,4 +1,6 @@
-"""Builders of the Chapter 5 / Appendix A tables from per-participant measures.
+"""Builders of Chapter 5's tables from per-participant measures and interviews (Tables
+5.1-5.9, 5.12-5.14, the within-subject and time-per-block tables); Tables 6.2 and 6.4
+reuse `descriptives`.
 
 Each has the signature of ``pipeline.exhibits.build``'s builders: (data, experiment,
 measures, alpha, **options) -> BuiltTable. Builders that print numbers take ``precision``,
@@ -11,23 +13,11 @@ from collections.abc import Mapping
 
 import pandas as pd
 
-from analysis import (
-    anova1,
-    cohens_d,
-    cohens_dz,
-    difference_of_proportions,
-    jarque_bera,
-    tukey_kramer,
-)
-from analysis.bayesian import correlated_ttest
-from analysis.bayesian import normalise as normalise_pair
+from analysis import anova1, cohens_d, cohens_dz, difference_of_proportions, jarque_bera
 from analysis.within_subject import holm, paired_comparison
-from pipeline import progress
 from pipeline.constants import CONDITION_LABELS, HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.exhibits.table import (
     BuiltTable,
-    anova_display,
-    anova_records,
     format_p,
     formatted,
     long_values,
@@ -37,6 +27,8 @@ from pipeline.exhibits.table import (
 from pipeline.measures.hrc import paired_values
 
 JB_COLUMNS = ("JB test H", "JB test p", "JB statistic", "p (chi-square)")
+
+
 # Tables 5.1-5.8's columns, then those the thesis does not print
 NORMALITY_COLUMNS = [
     "Measure",
@@ -131,33 +123,6 @@ def descriptives(
     return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
 
 
-def anova(
-    measures: pd.DataFrame,
-    experiment: str,
-    items: list[str],
-    alpha: float,
-    precision: Mapping[str, str],
-) -> BuiltTable:
-    """Tables A.1-A.16: MATLAB ``anova1`` table of one measure, conditions as groups,
-    each column printed at the registry's precision."""
-    (measure,) = items
-    wide = paired_values(measures, experiment, measure)
-    groups = {c: wide[c].to_numpy() for c in wide.columns}
-    table = anova1(groups).to_frame()
-    tukey = tukey_kramer(groups, alpha=alpha).table.iloc[0]
-    records = anova_records(table)
-    display = anova_display(table, precision)
-    labels = CONDITION_LABELS[experiment]
-    notes = (
-        "One-way ANOVA treating the two conditions as independent groups, as the thesis did "
-        "(each participant saw both conditions).",
-        f"Tukey-Kramer post-hoc, {labels[tukey.group_i]} minus {labels[tukey.group_j]}: "
-        f"difference {tukey.difference:.6g}, {100 * (1 - alpha):g}% interval "
-        f"[{tukey.lower:.6g}, {tukey.upper:.6g}], p = {tukey.p:.6g}.",
-    )
-    return BuiltTable(display, long_values(records), notes)
-
-
 def _codes_label(experiment: str, code: str) -> str:
     labels = {
         **CONDITION_LABELS[experiment],
@@ -236,6 +201,8 @@ def attitudes(
 
 
 CONFLICT_CATEGORIES = {0: "no_conflicts", 1: "one_conflict", 2: "two_conflicts"}
+
+
 CONFLICT_LABELS = {
     "no_conflicts": "no conflicts",
     "one_conflict": "one conflict",
@@ -420,175 +387,3 @@ def time_per_block(
         "session; one-way ANOVA of first vs last as independent groups, as the text does.",
     )
     return BuiltTable(pd.DataFrame(out), long_values(records), notes)
-
-
-BAYES_COLUMNS = ("model_better", "negligible", "human_better")
-
-
-def normalisation_of(measure: str, default: str, exceptions: Mapping[str, str] | None) -> str:
-    """The rescaling of one measure: its entry in bayes.normalise_measures, else the default."""
-    return (exceptions or {}).get(measure, default)
-
-
-OTHER_LABEL = {"exp1": "Without negotiation", "exp2": "Human", "car": "Human"}
-
-
-def bayes_rope(
-    measures: pd.DataFrame,
-    experiment: str,
-    items: list[str],
-    alpha: float,
-    *,
-    x: str,
-    normalise: str,
-    runs: int,
-    rope: Mapping[str, float],
-    lower_is_better: list[str],
-    precision: Mapping[str, str],
-    divisor: Mapping[str, float] | None = None,
-    normalise_measures: Mapping[str, str] | None = None,
-) -> BuiltTable:
-    """Tables 5.10 / 5.11 / 6.8 / 6.9: Bayesian correlated t-test of the model against the other
-    condition with a ROPE, every convention the thesis leaves implicit set in the config
-    (``normalise_measures`` names the measures rescaled otherwise than ``normalise``)."""
-    conditions = HRC_CONDITIONS[experiment]
-    model = conditions[0]  # the architecture's condition: negotiation, or model (car task)
-    if x not in (*HRC_CONDITIONS["exp2"], *conditions):
-        raise ValueError(f"bayes.x must be one of {list(conditions)}, got {x!r}")
-    # bayes.x names the model's side as "negotiation" and the human's as "wizard"
-    x = x if x in conditions else (model if x == "negotiation" else "wizard")
-    y = next(c for c in conditions if c != x)
-    rows, records = [], []
-    for measure in items:
-        wide = paired_values(measures, experiment, measure)
-        nx, ny = normalise_pair(
-            wide[x].to_numpy(),
-            wide[y].to_numpy(),
-            normalisation_of(measure, normalise, normalise_measures),
-            (divisor or {}).get(measure),
-        )
-        result = correlated_ttest(nx, ny, rope=rope[measure], runs=runs)
-        # which tail means "the model is better" depends on the measure's direction
-        model_higher, model_lower = result.higher_lower(of_y=y == model)
-        if measure in lower_is_better:
-            model_better, other_better = model_lower, model_higher
-        else:
-            model_better, other_better = model_higher, model_lower
-        values = dict(zip(BAYES_COLUMNS, (model_better, result.p_rope, other_better), strict=True))
-        records += [(measure, k, v) for k, v in values.items()] + [(measure, "rope", rope[measure])]
-        printed = {
-            k: formatted(v, precision, k) for k, v in (values | {"rope": rope[measure]}).items()
-        }
-        rows.append(
-            {
-                "Measure": MEASURE_LABELS[measure],
-                "Model is better": printed["model_better"],
-                "Difference is negligible": printed["negligible"],
-                f"{OTHER_LABEL[experiment]} is better": printed["human_better"],
-                "ROPE": printed["rope"],
-            }
-        )
-    exceptions = "".join(
-        f"; {m}: {how}" for m, how in (normalise_measures or {}).items() if m in items
-    )
-    lower = ", ".join(m for m in lower_is_better if m in items)
-    notes = (
-        f"baycomp correlated t-test of {y} minus {x} (Nadeau-Bengio correction with "
-        f"{runs} run(s)), data normalised: {normalise}{exceptions}. 'Model is better' is the "
-        "probability that the model's value is the higher by more than the ROPE"
-        + (f", the lower for {lower} (lower is better)." if lower else "."),
-    )
-    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)
-
-
-def bayes_estimation(
-    measures: pd.DataFrame,
-    experiment: str,
-    items: list[str],
-    alpha: float,
-    *,
-    x: str,
-    normalise: str,
-    rope: Mapping[str, float],
-    lower_is_better: list[str],
-    seed: int,
-    draws: int,
-    tune: int,
-    chains: int,
-    target_accept: float,
-    hdi_prob: float,
-    precision: Mapping[str, str],
-    normal_likelihood: list[str] = (),
-    runs: int = 1,
-    divisor: Mapping[str, float] | None = None,
-    normalise_measures: Mapping[str, str] | None = None,
-) -> BuiltTable:
-    """PyMC estimate of the model-minus-other difference per measure, on the same
-    normalised data and ROPE as the baycomp table, with a 95% HDI (beside Tables 5.10-5.11)."""
-    # imported here: PyMC takes seconds to import, and only this table needs it
-    from analysis.bayes_estimation import PairedDifferenceModel, SamplerSettings
-
-    settings = SamplerSettings(
-        draws=draws, tune=tune, chains=chains, target_accept=target_accept, hdi_prob=hdi_prob
-    )
-    conditions = HRC_CONDITIONS[experiment]
-    other = next(c for c in conditions if c != "negotiation")
-    models: dict[str, object] = {}
-    rows, records = [], []
-    for k, measure in enumerate(progress.bar(iterable=items, desc="PyMC", leave=False)):
-        wide = paired_values(measures, experiment, measure)
-        model_values, other_values = normalise_pair(
-            wide["negotiation"].to_numpy(),
-            wide[other].to_numpy(),
-            normalisation_of(measure, normalise, normalise_measures),
-            (divisor or {}).get(measure),
-        )
-        d = model_values - other_values  # model minus the other condition
-        likelihood = "normal" if measure in normal_likelihood else "student_t"
-        model = models.setdefault(likelihood, PairedDifferenceModel(d.size, likelihood))
-        fit = model.fit(d, rope[measure], seed + k, settings)
-        better = fit.p_below if measure in lower_is_better else fit.p_above
-        worse = fit.p_above if measure in lower_is_better else fit.p_below
-        records += [
-            (measure, "mean", fit.mean),
-            (measure, "model_better", better),
-            (measure, "negligible", fit.p_rope),
-            (measure, "other_better", worse),
-        ]
-        printed = {
-            key: formatted(value, precision, key)
-            for key, value in (
-                ("mean", fit.mean),
-                ("hdi_low", fit.hdi_low),
-                ("hdi_high", fit.hdi_high),
-                ("model_better", better),
-                ("negligible", fit.p_rope),
-                ("other_better", worse),
-                ("rope", rope[measure]),
-                ("r_hat", fit.r_hat),
-                ("ess_bulk", fit.ess_bulk),
-            )
-        }
-        rows.append(
-            {
-                "Measure": MEASURE_LABELS[measure],
-                "Model - other (posterior mean)": printed["mean"],
-                f"{hdi_prob:.0%} HDI": f"[{printed['hdi_low']}, {printed['hdi_high']}]",
-                "Model is better": printed["model_better"],
-                "Inside ROPE": printed["negligible"],
-                f"{OTHER_LABEL[experiment]} is better": printed["other_better"],
-                "ROPE": printed["rope"],
-                "R-hat": printed["r_hat"],
-                "ESS": printed["ess_bulk"],
-            }
-        )
-    notes = (
-        "Student-t model of the paired differences (analysis/bayes_estimation.py), on data "
-        f"normalised: {normalise}; probabilities are shares of posterior draws of the mean "
-        "difference beyond or inside the ROPE.",
-        f"Sampler: {settings.describe()}; seeds {seed} to {seed + len(items) - 1}.",
-        "Normal instead of Student-t likelihood for: "
-        + (", ".join(normal_likelihood) or "none")
-        + " (differences of counts, mostly exact ties).",
-    )
-    return BuiltTable(pd.DataFrame(rows), long_values(records), notes)

@@ -21,7 +21,7 @@ from analysis.effect_size import pooled_sd
 from analysis.power import TESTS, PowerCurve, power_for_difference
 from pipeline.constants import DESCRIPTIVE_TABLES, HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.errors import NoData
-from pipeline.exhibits.closed_loop import OBJECTIVE, thesis_difference
+from pipeline.exhibits.closed_loop.tables import OBJECTIVE, thesis_difference
 from pipeline.exhibits.table import BuiltTable, long_values
 from pipeline.measures.hrc import paired_values
 

@@ -4,7 +4,8 @@ Table 6.1 (the trial orders), 6.3 and 6.7 (measures by trial position), 6.5 and 
 one-way ANOVA of completion time over the trial positions, all trials and the Wizard's),
 and a mixed model of each measure with condition and trial position as fixed effects and
 a random intercept per participant, which the repeated design calls for (statsmodels).
-Tables 6.2, 6.4, 6.8 and 6.9 are per-participant summaries built by `pipeline.exhibits.chapter5`.
+Tables 6.2, 6.4, 6.8 and 6.9 are per-participant summaries built by Chapter 5's builders
+(`pipeline.exhibits.chapter5`).
 """
 
 from __future__ import annotations

@@ -1,8 +1,8 @@
 """The closed-loop sessions' effects beside the thesis's: per experiment and objective
 measure, the sessions' means per condition, the difference, Cohen's d (pooled SD) and d_z
 (paired), the paired t and the thesis's one-way ANOVA p, beside the means the thesis prints
-(Tables 5.2, 5.7) and whether the direction agrees. Power for target effects is in
-`pipeline.exhibits.power`, the ROPE sensitivity in `pipeline.exhibits.rope_sensitivity`.
+(Tables 5.2, 5.7) and whether the findings agree; and what the robot decided. Power for
+target effects is in `power`, the ROPE sensitivity in `rope_sensitivity` (this package).
 """
 
 from __future__ import annotations
@@ -15,12 +15,7 @@ from scipy import stats
 
 from analysis import anova1, cohens_d, cohens_dz
 from pipeline import registry
-from pipeline.constants import (
-    CONDITION_LABELS,
-    DESCRIPTIVE_TABLES,
-    HRC_CONDITIONS,
-    MEASURE_LABELS,
-)
+from pipeline.constants import CONDITION_LABELS, DESCRIPTIVE_TABLES, HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.exhibits.table import BuiltTable, long_values
 from pipeline.findings import finding
 from pipeline.measures.hrc import paired_values

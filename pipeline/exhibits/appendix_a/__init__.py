@@ -1,0 +1,1 @@
+"""Appendix A's exhibits: the ANOVA tables and the boxplots."""

@@ -1,0 +1,1 @@
+"""Chapter 6's exhibits from the car task's trials."""
