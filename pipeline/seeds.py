@@ -17,3 +17,9 @@ def sequence(seed: int, name: str, *keys: int) -> np.random.SeedSequence:
 def stream(seed: int, name: str, *keys: int) -> np.random.Generator:
     """The generator of the stream `name` (and integer sub-keys)."""
     return np.random.default_rng(sequence(seed, name, *keys))
+
+
+def integer(seed: int, name: str, *keys: int) -> int:
+    """A 32-bit integer seed of the stream `name`, for a library that takes an int
+    (PyMC, a fit's optimiser)."""
+    return int(sequence(seed, name, *keys).generate_state(1)[0])

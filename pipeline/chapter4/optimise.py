@@ -26,9 +26,8 @@ from threadpoolctl import threadpool_limits
 
 from dnf_core import cmaes, genetic
 from dnf_core.genetic import stall_count
-from pipeline import progress
+from pipeline import progress, seeds
 from pipeline.io import atomic_path
-from pipeline.seeds import sequence
 
 OPTIMISERS = {
     "ga": (genetic.GASettings, genetic.fit),
@@ -52,7 +51,7 @@ class Optimum:
 
 def fit_seed(base: int, fit_id: str, replicate: int) -> int:
     """The seed of one fit: spawned from the run's seed, the fit's id and its replicate."""
-    return int(sequence(base, fit_id, replicate).generate_state(1)[0])
+    return seeds.integer(base, fit_id, replicate)
 
 
 def optimiser_settings(profile: Mapping, seed: int, start, workers: int):

@@ -25,6 +25,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from pipeline import seeds
 from pipeline.constants import CAR_PARTS, PERDITA_ITEM_MAX, PERDITA_ITEMS
 from pipeline.synthetic.calibrate import Target, calibrate, standardise
 from pipeline.synthetic.hrc import _correlated_normals, _target
@@ -116,7 +117,7 @@ def simulate_car(
     targets: Mapping, orders: pd.DataFrame, rho: float, seed: int
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """hrc_characters and questionnaire_items rows of the car experiment."""
-    rng = np.random.default_rng(np.random.SeedSequence([seed, 6]))
+    rng = seeds.stream(seed, "car_cohort")
     means = _participant_means(targets, orders, rho, rng)
     trend, noise = float(targets["learning_s_per_trial"]), float(targets["trial_noise_s"])
     rows = []

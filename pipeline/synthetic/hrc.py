@@ -19,6 +19,7 @@ from math import lcm
 import numpy as np
 import pandas as pd
 
+from pipeline import seeds
 from pipeline.characters import blocks_of
 from pipeline.constants import (
     CHARACTER_EXPERIMENTS,
@@ -193,7 +194,7 @@ def simulate_hrc(
     """The ``hrc_characters`` and ``questionnaire_items`` tables of Experiments 1 and 2."""
     if not -1 < within_subject_correlation < 1:
         raise ValueError("within_subject_correlation must lie in (-1, 1)")
-    rng = np.random.default_rng(seed)
+    rng = seeds.stream(seed, "hrc_cohort")
     blocks = np.array([blocks_of(c) for c in HRC_CHARACTERS])
     characters, items = [], []
     for experiment in CHARACTER_EXPERIMENTS:

@@ -17,6 +17,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from pipeline import seeds
 from pipeline.constants import CHARACTER_EXPERIMENTS, HRC_CONDITIONS
 from pipeline.synthetic.calibrate import largest_remainder
 
@@ -66,7 +67,7 @@ def simulate_interviews(
     targets: Mapping[str, Mapping], n_participants: int, agreement: float, seed: int
 ) -> pd.DataFrame:
     """The ``interviews`` table: experiment, participant, question, condition, code."""
-    rng = np.random.default_rng(seed)
+    rng = seeds.stream(seed, "interview_codes")
     rows = []
     for experiment in CHARACTER_EXPERIMENTS:  # the car experiment has no interviews
         conditions = HRC_CONDITIONS[experiment]

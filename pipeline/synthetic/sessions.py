@@ -38,6 +38,7 @@ import pandas as pd
 from dnf_core.colour_policy import demonstrate
 from dnf_core.online_architecture import OnlineArchitecture
 from dnf_core.policies import NO_BLOCK
+from pipeline import seeds
 from pipeline.characters import blocks_of
 from pipeline.constants import HRC_CHARACTERS, HRC_CONDITIONS
 from pipeline.synthetic.motion import Hand, MotionSettings, Scene, choose_block
@@ -123,7 +124,7 @@ def plans(settings: SessionSettings, seed: int) -> list[Plan]:
     """Counterbalanced condition orders, random character orders and block layouts."""
     out = []
     for e, experiment in enumerate(EXPERIMENTS):
-        rng = np.random.default_rng(np.random.SeedSequence([seed, 50 + e]))
+        rng = seeds.stream(seed, "session_plans", e)
         n = settings.participants
         first = rng.permutation(np.arange(n) % 2)
         right = min(n, round(RIGHT_HANDED[experiment] * n / 40))
@@ -349,7 +350,7 @@ def simulate_sessions(
     the fields, hand, gripper and blocks of its first character at every step. `only`
     restricts the run to some participants (each keeps its own plan and random stream)."""
     people = [
-        Participant(p, settings, np.random.default_rng(np.random.SeedSequence([seed, 60, k])))
+        Participant(p, settings, seeds.stream(seed, "session_person", k))
         for k, p in enumerate(plans(settings, seed))
         if only is None or p.participant in only
     ]

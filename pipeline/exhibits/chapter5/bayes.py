@@ -11,7 +11,7 @@ import pandas as pd
 
 from analysis.bayesian import correlated_ttest
 from analysis.bayesian import normalise as normalise_pair
-from pipeline import progress
+from pipeline import progress, seeds
 from pipeline.constants import HRC_CONDITIONS, MEASURE_LABELS
 from pipeline.exhibits.table import BuiltTable, formatted, long_values
 from pipeline.measures.hrc import paired_values
@@ -140,7 +140,7 @@ def bayes_estimation(
         d = model_values - other_values  # model minus the other condition
         likelihood = "normal" if measure in normal_likelihood else "student_t"
         model = models.setdefault(likelihood, PairedDifferenceModel(d.size, likelihood))
-        fit = model.fit(d, rope[measure], seed + k, settings)
+        fit = model.fit(d, rope[measure], seeds.integer(seed, "bayes_estimation", k), settings)
         better = fit.p_below if measure in lower_is_better else fit.p_above
         worse = fit.p_above if measure in lower_is_better else fit.p_below
         records += [
@@ -180,7 +180,8 @@ def bayes_estimation(
         "Student-t model of the paired differences (analysis/bayes_estimation.py), on data "
         f"normalised: {normalise}; probabilities are shares of posterior draws of the mean "
         "difference beyond or inside the ROPE.",
-        f"Sampler: {settings.describe()}; seeds {seed} to {seed + len(items) - 1}.",
+        f"Sampler: {settings.describe()}; one seed per measure from the run's seed {seed} "
+        "(stream 'bayes_estimation', pipeline/seeds.py).",
         "Normal instead of Student-t likelihood for: "
         + (", ".join(normal_likelihood) or "none")
         + " (differences of counts, mostly exact ties).",
