@@ -1,6 +1,7 @@
 """The Colour policy scored alone, and the provenance of the shipped reference fits."""
 
 import numpy as np
+import pandas as pd
 import yaml
 
 from dnf_core.colour_policy import ColourFieldSettings
@@ -54,8 +55,8 @@ def test_shipped_fits_say_whether_this_runs_cohort_is_theirs(tmp_path):
             path.write_text(_fit(model, k).to_json())
             paths.append(path)
     inputs = {"individual": tmp_path / "i.parquet", "dyadic": tmp_path / "d.parquet"}
-    for p in inputs.values():
-        p.write_bytes(b"fitting input " + p.name.encode())
+    for k, p in enumerate(inputs.values()):
+        pd.DataFrame({"t": [0.0, 0.01 * (k + 1)], "wrist_x": [0.1, 0.2]}).to_parquet(p)
     about = {"profile": "thorough", "optimiser": "IPOP-CMA-ES, 2000 evaluations",
              "replicates": 2, "commit": "a" * 40, "config": "config/config.yaml",
              "command": "snakemake ...", "minutes": 50.0, "machine": "a CPU"}  # fmt: skip
@@ -66,5 +67,5 @@ def test_shipped_fits_say_whether_this_runs_cohort_is_theirs(tmp_path):
     assert [f.replicate for f in fits["distance"]] == [1, 2]
     assert yaml.safe_load((out / "provenance.yaml").read_text())["commit"] == "a" * 40
     assert "are the ones they were fitted to" in provenance_note(provenance, inputs)
-    inputs["dyadic"].write_bytes(b"another cohort")
+    pd.DataFrame({"t": [0.0, 0.02], "wrist_x": [0.1, 0.25]}).to_parquet(inputs["dyadic"])
     assert "are NOT the ones" in provenance_note(provenance, inputs)
