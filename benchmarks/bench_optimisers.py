@@ -67,8 +67,7 @@ def main() -> None:
     )
     job = prepare(
         settings,
-        ROOT / "results/motion/individual/fit_input.parquet",
-        ROOT / "data/raw/synthetic/motion/individual",
+        ROOT / "results/motion/individual",
         "distance",
         False,
         False,

@@ -6,7 +6,8 @@ downsampled x15) of the main config: one population of random parameter sets sco
 buckets on two threads as the fitter does. Then the negotiation layer (the own and the
 partner field, coupled both ways) on the dyadic Distance trials it trains on (Section 4.6's
 style-balanced few). Needs
-`make reproduce` (or the fit_input targets) to have written results/motion/*/fit_input.parquet.
+`make reproduce` (or the fit_input targets) to have written results/motion/*/ (fit_input.parquet,
+blocks, picks, dyad_interaction).
 
     .venv/bin/python -m benchmarks.bench_policy_fit [--population 200]
 """
@@ -49,10 +50,9 @@ def training_scenes(
     """The training trials of one condition, as the fit sees them (the default config;
     for the negotiation layer, Section 4.6's style-balanced few trials)."""
     section = config["chapter4"]
-    logs = ROOT / f"data/raw/synthetic/motion/{experiment}"
+    fit_input = ROOT / f"results/motion/{experiment}"
     scenes, index = load_scenes(
-        ROOT / f"results/motion/{experiment}/fit_input.parquet",
-        logs,
+        fit_input,
         condition,
         Grid(section["grid_cell_m"]),
         shortlist,
@@ -72,7 +72,7 @@ def training_scenes(
         negotiation_training=section["negotiation_training"],
     )
     chosen = (
-        negotiation_training(index, split, dyad_interaction(index, logs), settings)
+        negotiation_training(index, split, dyad_interaction(index, fit_input), settings)
         if negotiation
         else None
     )

@@ -23,20 +23,18 @@ ANN_CONDITIONS = ("distance", "colour", "colour_distance")  # Table 4.4's column
 NETWORKS = ("mlp", "lstm")
 
 
-def _job(
-    settings: Chapter4Settings, fit_input: Path, logs: Path, experiment: str, condition: str
-) -> FitJob:
+def _job(settings: Chapter4Settings, fit_input: Path, experiment: str, condition: str) -> FitJob:
     # the raw scene (no colour shortlist: that is the DNF integrator's), the partner in dyads
-    return prepare(settings, fit_input, logs, condition, False, experiment == "dyadic")
+    return prepare(settings, fit_input, condition, False, experiment == "dyadic")
 
 
-def run_search(settings: Chapter4Settings, ann: Mapping, fit_input: Path, logs: Path) -> dict:
+def run_search(settings: Chapter4Settings, ann: Mapping, fit_input: Path) -> dict:
     """The MLP's randomised search on the pooled training samples of the individual
     experiment's conditions; participants are the cross-validation groups."""
     budget = ann["budget"]
     inputs, labels, groups = [], [], []
     for condition in ANN_CONDITIONS:
-        job = _job(settings, fit_input, logs, "individual", condition)
+        job = _job(settings, fit_input, "individual", condition)
         t, s, X = network_input("mlp", job.scenes, 0)
         train = np.isin(t, job.rows("train"))
         inputs.append(X[train])
@@ -64,7 +62,6 @@ def run_network(
     experiment: str,
     hyper: Mapping,
     fit_input: Path,
-    logs: Path,
     progress: Callable[[], None] = lambda: None,
 ) -> dict:
     """`runs` seeded runs of one network per condition of one experiment: per run the
@@ -74,7 +71,7 @@ def run_network(
     runs = Budget(budget["runs"], budget["max_epochs"], ann["patience"], ann["validation_share"])
     conditions = {}
     for condition in ANN_CONDITIONS:
-        job = _job(settings, fit_input, logs, experiment, condition)
+        job = _job(settings, fit_input, experiment, condition)
         train = job.rows("train")
         scored = []
         for k in range(1, runs.runs + 1):

@@ -44,9 +44,9 @@ def colour_predictions(scenes: Scenes, settings: ColourFieldSettings) -> np.ndar
     return np.where(selected == NO_DECISION, NO_BLOCK, chosen).astype(np.int8)
 
 
-def score_colour_policy(settings: Chapter4Settings, fit_input: Path, logs: Path):
+def score_colour_policy(settings: Chapter4Settings, fit_input: Path):
     """The Colour policy on the individual Colour condition, scored on the run's split."""
-    job = prepare(settings, fit_input, logs, "colour", False, False)
+    job = prepare(settings, fit_input, "colour", False, False)
     field = ColourFieldSettings()
     predictions = colour_predictions(job.scenes, field)
     train = job.scenes.subset(job.rows("train"))

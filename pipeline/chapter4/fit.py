@@ -19,8 +19,8 @@ import pandas as pd
 
 from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, regime_shares
 from pipeline.chapter4.scenes import TrialIndex
-from pipeline.ingest.motion import read_validated_logs
-from pipeline.measures.dyads import dyad_styles, dyad_trial_interaction
+from pipeline.measures.dyads import dyad_styles
+from pipeline.measures.motion import INTERACTION_FILE
 
 
 def box(bounds: dict, names: Sequence[str]) -> np.ndarray:
@@ -67,12 +67,12 @@ def style_balanced_trials(
     return pd.concat(chosen, ignore_index=True) if chosen else trials.iloc[:0]
 
 
-def dyad_interaction(index: TrialIndex, logs_dir: Path) -> pd.DataFrame:
-    """Per dyad and trial of these scenes, measured from the dyadic logs' wrists: conflict
-    episodes and the both-moving share (`pipeline.measures.dyads.dyad_trial_interaction`)."""
-    logs = read_validated_logs(logs_dir)
-    samples = logs["samples"][logs["samples"]["group"].isin(set(index.frame["group"]))]
-    return dyad_trial_interaction(samples, logs["blocks"], logs["picks"])
+def dyad_interaction(index: TrialIndex, fit_input: Path) -> pd.DataFrame:
+    """Per dyad and trial of these scenes' dyads, as the dyadic fitting input holds it (the
+    wrists' conflict episodes and both-moving share, `pipeline.measures.dyads`)."""
+    interaction = pd.read_parquet(Path(fit_input) / INTERACTION_FILE)
+    mine = interaction["group"].isin(set(index.frame["group"]))
+    return interaction[mine].reset_index(drop=True)
 
 
 def negotiation_training(

@@ -68,7 +68,6 @@ def fit_negotiation_layer(
     replicate: int,
     individual: FitResult,
     fit_input: Path,
-    logs: Path,
     checkpoint: Path,
     workers: int,
 ) -> tuple[FitResult, pd.DataFrame]:
@@ -80,9 +79,9 @@ def fit_negotiation_layer(
     spec = NEGOTIATION_LAYERS[layer_id]
     if individual.model != spec.model:
         raise ValueError(f"layer {layer_id} rides on {spec.model}, not {individual.model}")
-    job = prepare(settings, fit_input, logs, spec.condition, spec.condition != "distance", True)
+    job = prepare(settings, fit_input, spec.condition, spec.condition != "distance", True)
     policy = individual.parameter_arrays()
-    interaction = dyad_interaction(job.index, Path(logs))
+    interaction = dyad_interaction(job.index, fit_input)
     rows, trained_on = training_rows(job, interaction, spec.styles)
     train = job.scenes.subset(rows)
     bounds = settings.bounds["layer"]

@@ -73,7 +73,6 @@ class FitJob:
 def prepare(
     settings: Chapter4Settings,
     fit_input: Path,
-    logs: Path,
     condition: str,
     shortlist: bool,
     partner: bool,
@@ -81,7 +80,7 @@ def prepare(
     """Scenes of one condition (the colour shortlist for the integrator, the partner for
     dyads) and the seeded 2/3 split of its groups."""
     scenes, index = load_scenes(
-        fit_input, logs, condition, Grid(settings.grid_cell_m), shortlist, partner
+        fit_input, condition, Grid(settings.grid_cell_m), shortlist, partner
     )
     groups = index.frame["group"].unique().tolist()
     return FitJob(
@@ -154,14 +153,13 @@ def fit_individual(
     model: str,
     replicate: int,
     fit_input: Path,
-    logs: Path,
     checkpoint: Path,
     workers: int,
 ) -> tuple[FitResult, pd.DataFrame]:
     """An individual policy model (Table 4.1) fitted to its condition; for the Distance
     model also its score on the uninstructed condition (Section 4.8)."""
     condition = INDIVIDUAL_MODELS[model]
-    job = prepare(settings, fit_input, logs, condition, model == "colour_distance", False)
+    job = prepare(settings, fit_input, condition, model == "colour_distance", False)
     train = job.scenes.subset(job.rows("train"))
     bounds = settings.bounds["policy"]
 
@@ -181,7 +179,7 @@ def fit_individual(
         "most_frequent_block": job.score(frequent),
     }
     if model == "distance":
-        other = prepare(settings, fit_input, logs, "uninstructed", False, False)
+        other = prepare(settings, fit_input, "uninstructed", False, False)
         scored = replay(result.parameter_arrays(), other.scenes, settings.substeps)[0]
         result.uninstructed = other.score(scored)["all"]
     return result, replay_frame(predictions, job)

@@ -1,4 +1,5 @@
-"""From validated motion logs to the arrays the DNF core replays (Sections 4.5-4.7).
+"""From the fitting input (the downsampled motion logs) to the arrays the DNF core replays
+(Sections 4.5-4.7).
 
 The table frame (metres) is mapped onto a grid of cells over the table top; each trial
 becomes one row of a `dnf_core.policies.Scenes` batch, padded to the longest trial:
@@ -17,7 +18,7 @@ import pandas as pd
 
 from dnf_core.colour_policy import demonstrate, select_colours
 from dnf_core.policies import Scenes
-from pipeline.ingest.motion import read_validated_logs
+from pipeline.measures.motion import read_fit_input
 from pipeline.task_geometry import BLOCK_IDS, COLOUR_OF_BLOCK, COLOUR_ORDER, Grid
 
 COLOUR_INDEX = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
@@ -98,20 +99,20 @@ def build_scenes(
 
 def load_scenes(
     fit_input: Path,
-    logs_dir: Path,
     condition: str,
     grid: Grid,
     shortlist: bool = False,
     with_partner: bool = False,
 ) -> tuple[Scenes, TrialIndex]:
-    """The scenes of one condition from a fit_input file and its experiment's logs."""
-    logs = read_validated_logs(logs_dir)
-    samples = pd.read_parquet(fit_input)
+    """The scenes of one condition from an experiment's fitting input (its directory,
+    `pipeline.measures.motion.FIT_INPUT_FILES`)."""
+    tables = read_fit_input(fit_input)
+    samples = tables["samples"]
     samples = samples[samples["condition"] == condition]
     return build_scenes(
         samples,
-        logs["blocks"],
-        logs["picks"],
+        tables["blocks"],
+        tables["picks"],
         grid,
         shortlist=shortlist,
         with_partner=with_partner,

@@ -1,5 +1,5 @@
 """Steps of Section 4.10 that train: the MLP's hyper-parameter search and the MLP and LSTM
-runs (Tables 4.4-4.5 are rendered by `ann-tables`, in pipeline.cli.chapter4)."""
+runs (Tables 4.4-4.5 are rendered by `ann-tables`, in pipeline.cli.ann_tables)."""
 
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ def _settings(args: argparse.Namespace) -> Chapter4Settings:
 def _search(args: argparse.Namespace) -> None:
     from pipeline.chapter4.ann_run import run_search  # Keras: only the steps that train
 
-    found = run_search(_settings(args), args.ann, Path(args.fit_input), Path(args.logs))
+    found = run_search(_settings(args), args.ann, Path(args.fit_input))
     write_text(args.out, json.dumps(found, indent=1, sort_keys=True) + "\n")
 
 
@@ -43,7 +43,6 @@ def _fit(args: argparse.Namespace) -> None:
             args.experiment,
             hyper,
             Path(args.fit_input),
-            Path(args.logs),
             progress=bar.update,
         )
     write_text(args.out, json.dumps(result, indent=1, sort_keys=True) + "\n")
@@ -51,9 +50,10 @@ def _fit(args: argparse.Namespace) -> None:
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--fit-input", required=True, help="results/motion/<experiment>/fit_input.parquet"
+        "--fit-input",
+        required=True,
+        help="results/motion/<experiment>/: the fitting-input step's directory",
     )
-    p.add_argument("--logs", required=True, help="the experiment's validated log directory")
     p.add_argument("--seed", type=int, required=True, help="the run's seed (split, run seeds)")
     p.add_argument(
         "--settings",

@@ -18,7 +18,6 @@ def _negotiation(args: argparse.Namespace) -> None:
         args.replicate,
         FitResult.read(args.individual_fit),
         Path(args.fit_input),
-        Path(args.logs),
         Path(args.checkpoint),
         args.workers,
     )

@@ -25,9 +25,11 @@ def write_fit(args: argparse.Namespace, result: FitResult, replay) -> None:
 
 def add_fit_options(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--fit-input", required=True, help="results/motion/<experiment>/fit_input.parquet"
+        "--fit-input",
+        required=True,
+        help="results/motion/<experiment>/: the fitting-input step's directory (fit_input.parquet, "
+        "blocks.parquet, picks.parquet; the dyads' dyad_interaction.parquet)",
     )
-    p.add_argument("--logs", required=True, help="the experiment's log directory (blocks, picks)")
     p.add_argument("--replicate", type=int, required=True, help="seeded replicate: 1, 2, ...")
     p.add_argument("--seed", type=int, required=True, help="the run's seed (split, fit seeds)")
     p.add_argument(

@@ -16,7 +16,6 @@ def _policy(args: argparse.Namespace) -> None:
         args.model,
         args.replicate,
         Path(args.fit_input),
-        Path(args.logs),
         Path(args.checkpoint),
         args.workers,
     )

@@ -1,4 +1,4 @@
-"""Steps of the generic registry rules: one table (with its comparison) or one figure."""
+"""Step of the generic `table` rule: one registry table, with its comparison."""
 
 from __future__ import annotations
 
@@ -12,8 +12,6 @@ from pipeline import registry
 from pipeline.cli.arguments import json_value
 from pipeline.errors import InputError, NoData
 from pipeline.exhibits.build import build
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.figures import draw, not_drawn
 from pipeline.exhibits.render import write_table
 from pipeline.exhibits.table import not_available
 from pipeline.io import write_csv
@@ -48,21 +46,6 @@ def _table(args: argparse.Namespace) -> None:
     write_csv(args.comparison, pd.concat(compared, ignore_index=True))
 
 
-def _figure(args: argparse.Namespace) -> None:
-    entry = registry.entry(args.id)
-    try:
-        # the thesis's printed numbers are read as strings first: "5.10" is not 5.1
-        data = (
-            read_reported(args.data)
-            if entry.get("dataset") == "reported"
-            else pd.read_csv(args.data)
-        )
-        fig, detail = draw(entry, data), ""
-    except NoData as reason:
-        fig, detail = not_drawn(str(reason)), f"n/a: {reason}."
-    save_figure(fig, args.id, args.data_label, Path(args.prefix), detail)
-
-
 def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("table", help="build one registry table and compare it with the thesis")
     p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.generic_tables())}")
@@ -91,12 +74,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--prefix", required=True, help="output stem, e.g. reports/tables/table_5_1")
     p.add_argument("--comparison", required=True, help="output comparison CSV")
     p.set_defaults(func=_table)
-
-    p = sub.add_parser("figure", help="draw one registry figure as PNG and PDF")
-    p.add_argument("--id", required=True, help=f"one of: {', '.join(registry.generic_figures())}")
-    p.add_argument(
-        "--data", required=True, help="participant_measures.csv, or car_trials.csv (car task)"
-    )
-    p.add_argument("--data-label", required=True, help="data source named in the caption")
-    p.add_argument("--prefix", required=True, help="output stem, e.g. reports/figures/fig_5_2")
-    p.set_defaults(func=_figure)

@@ -10,8 +10,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
+import pyarrow.parquet as pq
 
 from pipeline.task_geometry import COLOUR_RULE_CONDITIONS, current_colour_blocks
 
@@ -59,6 +62,31 @@ def next_block_labels(samples: pd.DataFrame, picks: pd.DataFrame) -> np.ndarray:
             blocks = np.append(events[key]["block_id"].to_numpy(), NO_BLOCK)
             labels[rows] = blocks[np.searchsorted(grasp, t[rows], "left")]
     return labels
+
+
+# What the fitting-input step writes per experiment (results/motion/<experiment>/), so that
+# Chapter 4 reads these and never the 100 Hz logs: the labelled samples, the trials' blocks
+# and picks, and for the dyads their trials' interaction (`dyads.dyad_trial_interaction`).
+FIT_INPUT_FILES = {
+    "samples": "fit_input.parquet",
+    "blocks": "blocks.parquet",
+    "picks": "picks.parquet",
+}
+INTERACTION_FILE = "dyad_interaction.parquet"
+
+
+def fit_input_paths(directory: Path | str, interaction: bool = False) -> dict[str, Path]:
+    """The fitting input's files in `directory`, the dyads' interaction with them if asked."""
+    files = FIT_INPUT_FILES | ({"interaction": INTERACTION_FILE} if interaction else {})
+    return {name: Path(directory) / file for name, file in files.items()}
+
+
+def read_fit_input(directory: Path | str, interaction: bool = False) -> dict[str, pd.DataFrame]:
+    """The fitting input's tables (see FIT_INPUT_FILES), as the fitting-input step wrote them."""
+    return {
+        name: pq.read_table(path).to_pandas()
+        for name, path in fit_input_paths(directory, interaction).items()
+    }
 
 
 def fit_input(samples: pd.DataFrame, picks: pd.DataFrame, factor: int) -> pd.DataFrame:

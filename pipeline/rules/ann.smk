@@ -7,12 +7,11 @@ wildcard_constraints:
 
 rule ann_search:
     input:
-        fit_input="results/motion/individual/fit_input.parquet",
-        logs=motion_logs("individual"),
+        fit_input=fit_input("individual"),
     output:
         "results/chapter4/ann/mlp_search.json",
     params:
-        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        fit_input=FIT_INPUT_DIR["individual"],
         seed=SEED,
         split=json.dumps(ANN_SPLIT, sort_keys=True),
         ann=json.dumps(ANN_SETTINGS, sort_keys=True),
@@ -23,20 +22,19 @@ rule ann_search:
     log:
         "logs/ann_search.log",
     shell:
-        "python -m pipeline ann-search --fit-input {input.fit_input} --logs {params.logs}"
+        "python -m pipeline ann-search --fit-input {params.fit_input}"
         " --seed {params.seed} --settings {params.split:q} --ann {params.ann:q}"
         " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule fit_ann:
     input:
-        fit_input="results/motion/{experiment}/fit_input.parquet",
-        logs=lambda w: motion_logs(w.experiment),
+        fit_input=lambda w: fit_input(w.experiment),
         search="results/chapter4/ann/mlp_search.json",
     output:
         "results/chapter4/ann/{network}_{experiment}.json",
     params:
-        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        fit_input=lambda wildcards: FIT_INPUT_DIR[wildcards.experiment],
         seed=SEED,
         split=json.dumps(ANN_SPLIT, sort_keys=True),
         ann=json.dumps(ANN_SETTINGS, sort_keys=True),
@@ -48,7 +46,7 @@ rule fit_ann:
         "logs/fit_ann_{network}_{experiment}.log",
     shell:
         "python -m pipeline fit-ann --network {wildcards.network} --experiment {wildcards.experiment}"
-        " --search {input.search} --fit-input {input.fit_input} --logs {params.logs}"
+        " --search {input.search} --fit-input {params.fit_input}"
         " --seed {params.seed} --settings {params.split:q} --ann {params.ann:q}"
         " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -65,7 +63,7 @@ rule ann_tables:
     params:
         registry=helpers.registry_entries(rule="ann_tables"),
         label=MOTION_LABEL,
-        code=code("chapter4"),
+        code=code("ann_tables"),
     conda:
         ENV
     log:

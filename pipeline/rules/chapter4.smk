@@ -10,13 +10,12 @@ wildcard_constraints:
 
 rule fit_policy:
     input:
-        fit_input="results/motion/individual/fit_input.parquet",
-        logs=motion_logs("individual"),
+        fit_input=fit_input("individual"),
     output:
         fit="results/chapter4/{model}/r{replicate}/fit.json",
         replay="results/chapter4/{model}/r{replicate}/replay.parquet",
     params:
-        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        fit_input=FIT_INPUT_DIR["individual"],
         checkpoint=lambda wildcards: f"results/chapter4/{wildcards.model}/r{wildcards.replicate}/checkpoint.pkl",
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
@@ -30,21 +29,20 @@ rule fit_policy:
         "logs/fit_policy_{model}_r{replicate}.log",
     shell:
         "python -m pipeline fit-policy --model {wildcards.model} --replicate {wildcards.replicate}"
-        " --fit-input {input.fit_input} --logs {params.logs} --seed {params.seed}"
+        " --fit-input {params.fit_input} --seed {params.seed}"
         " --settings {params.settings:q} {params.start} --workers {threads}"
         " --checkpoint {params.checkpoint} --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule fit_negotiation:
     input:
-        fit_input="results/motion/dyadic/fit_input.parquet",
-        logs=motion_logs("dyadic"),
+        fit_input=fit_input("dyadic", interaction=True),
         individual=lambda w: f"results/chapter4/{NEGOTIATION_LAYERS[w.layer].model}/r{w.replicate}/fit.json",
     output:
         fit="results/chapter4/negotiation_{layer}/r{replicate}/fit.json",
         replay="results/chapter4/negotiation_{layer}/r{replicate}/replay.parquet",
     params:
-        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        fit_input=FIT_INPUT_DIR["dyadic"],
         checkpoint=lambda wildcards: (
             f"results/chapter4/negotiation_{wildcards.layer}/r{wildcards.replicate}/checkpoint.pkl"
         ),
@@ -60,21 +58,20 @@ rule fit_negotiation:
         "logs/fit_negotiation_{layer}_r{replicate}.log",
     shell:
         "python -m pipeline fit-negotiation --layer {wildcards.layer} --replicate {wildcards.replicate}"
-        " --individual-fit {input.individual} --fit-input {input.fit_input}"
-        " --logs {params.logs} --seed {params.seed} --settings {params.settings:q}"
+        " --individual-fit {input.individual} --fit-input {params.fit_input}"
+        " --seed {params.seed} --settings {params.settings:q}"
         " {params.start} --workers {threads} --checkpoint {params.checkpoint}"
         " --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule score_colour:
     input:
-        fit_input="results/motion/individual/fit_input.parquet",
-        logs=motion_logs("individual"),
+        fit_input=fit_input("individual"),
     output:
         fit="results/chapter4/colour/fit.json",
         replay="results/chapter4/colour/replay.parquet",
     params:
-        logs=lambda wildcards, input: Path(input.logs[0]).parent,
+        fit_input=FIT_INPUT_DIR["individual"],
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
@@ -84,7 +81,7 @@ rule score_colour:
     log:
         "logs/score_colour.log",
     shell:
-        "python -m pipeline score-colour --fit-input {input.fit_input} --logs {params.logs}"
+        "python -m pipeline score-colour --fit-input {params.fit_input}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --out {output.fit} --replay {output.replay} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -93,23 +90,22 @@ rule chapter4_tables:
     input:
         fits=fits_of(INDIVIDUAL_MODELS) + ["results/chapter4/colour/fit.json"],
         layers=fits_of([f"negotiation_{k}" for k in NEGOTIATION_LAYERS]),
-        dyadic=motion_logs("dyadic"),
+        participants=f"{MOTION_DIRS['dyadic']}/participants.parquet",
         reported=config["reported"],
     output:
         outputs_of(registry.of_rule("chapter4_tables")),
     params:
         registry=helpers.registry_entries(rule="chapter4_tables"),
         label=MOTION_LABEL,
-        dyadic=lambda wildcards, input: Path(input.dyadic[0]).parent,
         inputs=MOTION_DIGEST,
-        code=code("chapter4"),
+        code=code("chapter4_tables"),
     conda:
         ENV
     log:
         "logs/chapter4_tables.log",
     shell:
         "python -m pipeline chapter4-tables --fits {input.fits} --layers {input.layers}"
-        " --dyadic-logs {params.dyadic} --reported {input.reported}"
+        " --participants {input.participants} --reported {input.reported}"
         " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
         " --comparisons-dir reports/comparison 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -119,8 +115,8 @@ rule chapter4_tables:
 rule reference_tables:
     input:
         shipped=REFERENCE_FITS,
-        individual_fit_input="results/motion/individual/fit_input.parquet",
-        dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
+        individual_fit_input=f"{FIT_INPUT_DIR['individual']}/fit_input.parquet",
+        dyadic_fit_input=f"{FIT_INPUT_DIR['dyadic']}/fit_input.parquet",
         reported=config["reported"],
     output:
         outputs_of(registry.of_rule("reference_tables")),
@@ -128,15 +124,16 @@ rule reference_tables:
         registry=helpers.registry_entries(rule="reference_tables"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=f"reference fits of the synthetic motion cohort (data/chapter4/reference_fits)",
-        code=code("chapter4"),
+        fit_input=FIT_INPUT_DIR,
+        code=code("reference_tables"),
     conda:
         ENV
     log:
         "logs/reference_tables.log",
     shell:
         "python -m pipeline reference-tables --shipped {params.shipped}"
-        " --individual-fit-input {input.individual_fit_input}"
-        " --dyadic-fit-input {input.dyadic_fit_input} --reported {input.reported}"
+        " --individual-fit-input {params.fit_input[individual]}"
+        " --dyadic-fit-input {params.fit_input[dyadic]} --reported {input.reported}"
         " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
         " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -146,30 +143,27 @@ rule reference_figures:
         shipped=REFERENCE_FITS,
         distance=f"{REFERENCE_FITS_DIR}/distance/r1/fit.json",
         negotiation=f"{REFERENCE_FITS_DIR}/negotiation_distance/r1/fit.json",
-        individual_fit_input="results/motion/individual/fit_input.parquet",
-        individual_logs=motion_logs("individual"),
-        dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
-        dyadic_logs=motion_logs("dyadic"),
+        individual_fit_input=fit_input("individual"),
+        dyadic_fit_input=fit_input("dyadic"),
     output:
         outputs_of(registry.of_rule("reference_figures")),
     params:
         registry=helpers.registry_entries(rule="reference_figures"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=MOTION_LABEL,
-        individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
-        dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
+        fit_input=FIT_INPUT_DIR,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
-        code=code("chapter4"),
+        code=code("chapter4_figures"),
     conda:
         ENV
     log:
         "logs/reference_figures.log",
     shell:
         "python -m pipeline chapter4-figures --shipped {params.shipped}"
-        " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
-        " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
+        " --individual-fit-input {params.fit_input[individual]}"
+        " --dyadic-fit-input {params.fit_input[dyadic]}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
@@ -177,10 +171,8 @@ rule reference_figures:
 
 rule chapter4_figures:
     input:
-        individual_fit_input="results/motion/individual/fit_input.parquet",
-        individual_logs=motion_logs("individual"),
-        dyadic_fit_input="results/motion/dyadic/fit_input.parquet",
-        dyadic_logs=motion_logs("dyadic"),
+        individual_fit_input=fit_input("individual"),
+        dyadic_fit_input=fit_input("dyadic"),
         distance="results/chapter4/distance/r1/fit.json",
         negotiation="results/chapter4/negotiation_distance/r1/fit.json",
     output:
@@ -188,20 +180,19 @@ rule chapter4_figures:
     params:
         registry=helpers.registry_entries(rule="chapter4_figures"),
         label=MOTION_LABEL,
-        individual=lambda wildcards, input: Path(input.individual_logs[0]).parent,
-        dyadic=lambda wildcards, input: Path(input.dyadic_logs[0]).parent,
+        fit_input=FIT_INPUT_DIR,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
-        code=code("chapter4"),
+        code=code("chapter4_figures"),
     conda:
         ENV
     log:
         "logs/chapter4_figures.log",
     shell:
         "python -m pipeline chapter4-figures"
-        " --individual-fit-input {input.individual_fit_input} --individual-logs {params.individual}"
-        " --dyadic-fit-input {input.dyadic_fit_input} --dyadic-logs {params.dyadic}"
+        " --individual-fit-input {params.fit_input[individual]}"
+        " --dyadic-fit-input {params.fit_input[dyadic]}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

@@ -14,6 +14,7 @@ from pipeline import workflow as helpers
 from pipeline.motion_study import INDIVIDUAL_MODELS, NEGOTIATION_LAYERS
 from pipeline.errors import InputError
 from pipeline.ingest.motion import TABLES as MOTION_TABLES
+from pipeline.measures.motion import fit_input_paths
 from pipeline.task_geometry import CONDITIONS as MOTION_CONDITIONS
 from pipeline.task_geometry import EXPERIMENTS as MOTION_EXPERIMENTS
 
@@ -123,6 +124,14 @@ motion_logs = partial(helpers.motion_logs, MOTION_DIRS)
 ALL_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in motion_logs(e)]
 ALL_RAW_MOTION_LOGS = [p for e in MOTION_EXPERIMENTS for p in raw_motion_logs(e)]
 FIT_INPUTS = [f"results/motion/{e}/fit_input.parquet" for e in MOTION_EXPERIMENTS]
+# What the fitting-input steps write per experiment, Chapter 4's only motion input: the
+# labelled samples, the blocks and picks, and (dyads) their interaction per trial.
+FIT_INPUT_DIR = {e: f"results/motion/{e}" for e in MOTION_EXPERIMENTS}
+
+
+def fit_input(experiment: str, interaction: bool = False) -> list[str]:
+    return [str(p) for p in fit_input_paths(FIT_INPUT_DIR[experiment], interaction).values()]
+
 
 # The content of the real inputs, a parameter of the jobs that read their validated copies
 # (pipeline/workflow.py: content_digest); synthetic inputs are outputs of seeded rules.

@@ -28,9 +28,10 @@ rule motion_fit_input:
     input:
         logs=lambda wildcards: motion_logs(wildcards.experiment),
     output:
-        "results/motion/{experiment}/fit_input.parquet",
+        [str(p) for p in fit_input_paths("results/motion/{experiment}").values()],
     params:
         logs=lambda wildcards: MOTION_DIRS[wildcards.experiment],
+        out_dir=lambda wildcards: FIT_INPUT_DIR[wildcards.experiment],
         factor=config["motion"]["downsample"],
         inputs=MOTION_DIGEST,
         code=code("motion_fit_input"),
@@ -39,7 +40,24 @@ rule motion_fit_input:
     log:
         "logs/motion_fit_input_{experiment}.log",
     shell:
-        "python -m pipeline motion-fit-input --logs {params.logs} --factor {params.factor} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+        "python -m pipeline motion-fit-input --logs {params.logs} --factor {params.factor} --out-dir {params.out_dir} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+
+
+rule dyad_interaction:
+    input:
+        logs=motion_logs("dyadic"),
+    output:
+        f"{FIT_INPUT_DIR['dyadic']}/dyad_interaction.parquet",
+    params:
+        logs=MOTION_DIRS["dyadic"],
+        inputs=MOTION_DIGEST,
+        code=code("dyad_interaction"),
+    conda:
+        ENV
+    log:
+        "logs/dyad_interaction.log",
+    shell:
+        "python -m pipeline dyad-interaction --logs {params.logs} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 rule motion_summary:

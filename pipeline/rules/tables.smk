@@ -23,7 +23,7 @@ rule table:
         simulated=f"--simulated {SIMULATED}" if SIMULATED else "",
         prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
         inputs=HRC_DIGEST,
-        code=code("tables"),
+        code=code("table"),
     conda:
         ENV
     log:
@@ -46,7 +46,7 @@ rule figure:
         label=exhibit_label,
         prefix=lambda wildcards: f"reports/figures/{wildcards.figure}",
         inputs=HRC_DIGEST,
-        code=code("tables"),
+        code=code("figure"),
     conda:
         ENV
     log:

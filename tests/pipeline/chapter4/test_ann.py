@@ -120,7 +120,7 @@ def individual_inputs(tmp_path_factory):
         )
         == 0
     )
-    fit_input = raw.parent / "fit_input.parquet"
+    fit_input = raw.parent / "fit_input"
     assert (
         main(
             [
@@ -129,7 +129,7 @@ def individual_inputs(tmp_path_factory):
                 str(validated),
                 "--factor",
                 "15",
-                "--out",
+                "--out-dir",
                 str(fit_input),
             ]
         )
@@ -159,8 +159,6 @@ def _fit_ann(inputs, out):
             str(search),
             "--fit-input",
             str(fit_input),
-            "--logs",
-            str(validated),
             "--seed",
             str(SEED),
             "--settings",

@@ -12,7 +12,7 @@ from pipeline import config as pipeline_config
 from pipeline.chapter4.result import FitResult
 from pipeline.cli.main import main
 from tests.conftest import ROOT
-from tests.pipeline.chapter4.cohort import write_cohort
+from tests.pipeline.chapter4.cohort import fit_input_dir, write_cohort
 
 CONFIG = pipeline_config.load(ROOT / "config" / "config.yaml", ROOT / "config" / "test.yaml")
 POLICY = {"tau": 7.0, "h": -2.7, "c_e": 7.4, "s_e": 1.25, "c_i": 12.0, "s_i": 13.0,
@@ -39,8 +39,7 @@ def _arguments(cohort, experiment: str, pinned: dict, out) -> list[str]:
     }  # fmt: skip
     start = {"source": "a test's start", "note": "pinned by hand", "parameters": pinned}
     return [
-        "--fit-input", str(cohort / f"{experiment}_fit_input.parquet"),
-        "--logs", str(cohort / experiment),
+        "--fit-input", str(fit_input_dir(cohort, experiment)),
         "--replicate", "1",
         "--seed", str(CONFIG["seed"]),
         "--settings", json.dumps(settings),
