@@ -12,8 +12,8 @@ from pipeline.errors import InputError
 # (a job starts in a second, not after importing every library the pipeline uses);
 # `--help` imports them all.
 COMMANDS = {
-    "synthesise-hrc": "synthesise",
-    "synthesise-interviews": "synthesise",
+    "synthesise-hrc": "synthesise_hrc",
+    "synthesise-interviews": "synthesise_interviews",
     "synthesise-motion": "synthesise_motion",
     "validate-hrc": "validate",
     "validate-motion": "validate_motion",
@@ -39,8 +39,8 @@ COMMANDS = {
     "chapter4-tables": "chapter4_tables",
     "reference-tables": "reference_tables",
     "chapter4-figures": "chapter4_figures",
-    "motion-summary": "motion",
-    "motion-figure": "motion",
+    "motion-summary": "motion_summary",
+    "motion-figure": "motion_figure",
     "import-mocap": "mocap",
     "table": "table",
     "figure": "figure",

@@ -15,7 +15,7 @@ if SYNTHETIC_HRC:
             n=config["synthetic"]["hrc"]["n_participants"],
             rho=config["synthetic"]["hrc"]["within_subject_correlation"],
             orders=f"--orders {CAR_ORDERS}" if CAR_ORDERS else "",
-            code=code("synthesise"),
+            code=code("synthesise_hrc"),
         conda:
             ENV
         log:
@@ -37,7 +37,7 @@ if config["input"]["interviews"] == "synthetic":
             seed=SEED,
             n=config["synthetic"]["hrc"]["n_participants"],
             agreement=config["synthetic"]["interviews"]["agreement"],
-            code=code("synthesise"),
+            code=code("synthesise_interviews"),
         conda:
             ENV
         log:

@@ -70,7 +70,7 @@ rule motion_summary:
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
-        code=code("motion"),
+        code=code("motion_summary"),
     conda:
         ENV
     log:
@@ -91,7 +91,7 @@ rule motion_figure:
         dirs=" ".join(f"--{e} {d}" for e, d in MOTION_DIRS.items()),
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
-        code=code("motion"),
+        code=code("motion_figure"),
     conda:
         ENV
     log:

@@ -1,5 +1,6 @@
-"""Steps that write the seeded synthetic HRC cohort and interviews (the embedded default
-input of Chapters 5-6; the motion logs' step is in ``pipeline.cli.synthesise_motion``)."""
+"""Step: write the seeded synthetic HRC cohort (the embedded default input of Chapters 5-6;
+the interviews' step is ``pipeline.cli.synthesise_interviews``, the motion logs'
+``pipeline.cli.synthesise_motion``)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,6 @@ import yaml
 
 from pipeline.io import write_csv
 from pipeline.synthetic.cohort import simulate_cohort
-from pipeline.synthetic.interviews import simulate_interviews
 
 
 def _hrc(args: argparse.Namespace) -> None:
@@ -22,13 +22,6 @@ def _hrc(args: argparse.Namespace) -> None:
     )
     write_csv(args.characters, characters)
     write_csv(args.questionnaire, questionnaire)
-
-
-def _interviews(args: argparse.Namespace) -> None:
-    targets = yaml.safe_load(Path(args.targets).read_text())["interviews"]
-    write_csv(
-        args.out, simulate_interviews(targets, args.n_participants, args.agreement, args.seed)
-    )
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -46,16 +39,3 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--characters", required=True, help="output hrc_characters.csv")
     p.add_argument("--questionnaire", required=True, help="output questionnaire_items.csv")
     p.set_defaults(func=_hrc)
-
-    p = sub.add_parser("synthesise-interviews", help="write the seeded synthetic interview codes")
-    p.add_argument("--targets", required=True, help="calibration targets YAML (interviews key)")
-    p.add_argument("--n-participants", type=int, required=True, help="per experiment")
-    p.add_argument(
-        "--agreement",
-        type=float,
-        required=True,
-        help="chance a Q3 answer follows the Q2 answer where counts allow",
-    )
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--out", required=True, help="output interviews.csv")
-    p.set_defaults(func=_interviews)
