@@ -44,7 +44,10 @@ exp2:
 # following the text's description (mostly negative without the negotiation layer).
 interviews:
   exp1:
-    Q2: {source: "Section 5.8.1", table: "text_5.8.1", negotiation: 30, no_negotiation: 10}
+    # Section 5.9 prints the two Q2 counts again ("32 out of 33", "5 out of 10"): the cohort
+    # takes 5.8.1's, so those cells of Section 5.9 are by construction too (`also`).
+    Q2: {source: "Section 5.8.1", table: "text_5.8.1", negotiation: 30, no_negotiation: 10,
+         also: {"text_5.9": [[exp1_prefer_negotiation, all/count], [exp1_prefer_no_negotiation, all/count]]}}
     Q3: {source: "Section 5.8.1", table: "text_5.8.1", negotiation: 33, no_difference: 1, no_negotiation: 5, unreported: 1}
     Q1_assumed_attitudes:
       negotiation: {Positive: 0.55, Mixed: 0.3, Neutral: 0.1, Negative: 0.05}

@@ -111,7 +111,8 @@ def calibrated_rows(
 
     `targets` is the synthetic calibration targets file. Fixed by it are: the rows
     (measures, interview questions) of target entries that name that table, or the rows
-    such an entry lists, or every row where it lists the table among whole_tables; and,
+    such an entry lists, or every row where it lists the table among whole_tables; the
+    (row, column) cells an entry lists for the table under `also`; and,
     for the registry `entry` that builds the table, what follows from a calibrated
     measure's per-condition means and SDs alone (`_fixed_by_moments`). The objective
     measures of the `simulated` experiments come from closed-loop sessions instead, which
@@ -125,6 +126,7 @@ def calibrated_rows(
                 continue
             if value.get("table") == table:
                 yield from value.get("rows", [key])
+            yield from (tuple(cell) for cell in value.get("also", {}).get(table, ()))
             if table in value.get("whole_tables", ()):
                 yield ALL_ROWS
             yield from walk(value, section or key)

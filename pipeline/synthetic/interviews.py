@@ -22,12 +22,15 @@ from pipeline.constants import CHARACTER_EXPERIMENTS, HRC_CONDITIONS
 from pipeline.synthetic.calibrate import largest_remainder
 
 ATTITUDES = ("Positive", "Mixed", "Neutral", "Negative")
+# Keys of a target entry that are not answer codes: where the counts come from, the table
+# they are printed in, and other tables' cells they fix (pipeline.reproduction.compare).
+METADATA = ("source", "table", "also")
 
 
 def _answers(counts: Mapping[str, int], n: int) -> list[str]:
     """n answers with the printed counts; for another n than the thesis's, the counts
     rescaled to n by largest remainder (the thesis's shares, as near as n allows)."""
-    printed = {code: k for code, k in counts.items() if code not in ("source", "table")}
+    printed = {code: k for code, k in counts.items() if code not in METADATA}
     total = sum(printed.values())
     if total != n:
         shares = np.array(list(printed.values())) * n / total
@@ -56,7 +59,7 @@ def _pinned(preferences: list[str], spec: Mapping, rng) -> list[str]:
         for q3, n in cells.items():
             columns[q3] = columns.get(q3, 0) + n
     for name, margin, counts in (("Q2", rows, spec["Q2"]), ("Q3", columns, spec["Q3"])):
-        wanted = {k: v for k, v in counts.items() if k not in ("source", "table") and v}
+        wanted = {k: v for k, v in counts.items() if k not in METADATA and v}
         if {k: v for k, v in margin.items() if v} != wanted:
             raise ValueError(f"Q2_by_Q3 margins {margin} are not the {name} counts {wanted}")
     answers = {q2: list(rng.permutation(_answers(cells, rows[q2]))) for q2, cells in table.items()}
@@ -73,7 +76,7 @@ def simulate_interviews(
         conditions = HRC_CONDITIONS[experiment]
         spec = targets[experiment]
         preferences = list(rng.permutation(_answers(spec["Q2"], n_participants)))
-        pinned_n = sum(v for k, v in spec["Q2"].items() if k not in ("source", "table"))
+        pinned_n = sum(v for k, v in spec["Q2"].items() if k not in METADATA)
         if "Q2_by_Q3" in spec and n_participants == pinned_n:  # the text's cross-table
             likeness = _pinned(preferences, spec, rng)
         else:

@@ -199,3 +199,16 @@ def test_word_counts_are_checked_and_the_length_criteria_fail(reported):
     )
     planted.loc[wrong, ["printed", "value"]] = ["9", 9.0]
     assert verdict(planted, "A.18", "watchful", "length/count") == {"differs"}
+
+
+def test_a_count_printed_twice_is_by_construction_in_both_places(reported, targets):
+    """Section 5.9 prints Experiment 1's preference counts again: the cohort takes Section
+    5.8.1's (30 and 10), so those two cells of 5.9 are by construction, while the cross of
+    preference with human-likeness ("32 out of 33") stays data: the counts do not fix it."""
+    cells = calibrated_rows(targets, "text_5.9")
+    compared = compare(reported, "text_5.9", _echo(reported, "text_5.9"), cells)
+    kind = compared.set_index(["row", "column"])["kind"]
+    assert kind[("exp1_prefer_no_negotiation", "all/count")] == "by-construction"
+    assert kind[("exp1_prefer_negotiation", "all/count")] == "by-construction"
+    assert kind[("exp1_prefer_negotiation", "human_like_negotiation/count")] == "data"
+    assert kind[("exp2_prefer_wizard", "human_like_wizard/count")] == "by-construction"

@@ -133,12 +133,15 @@ def test_the_interviews_take_section_5_9s_cross_tabulation_and_the_ledger_checks
     built = build(registry.entry("table_interviews_exp2"), {"interviews": interviews}, 0.05, {})
     reported = read_reported(root / "data/reported/thesis_numbers.csv")
     calibrated = calibrated_rows(targets, "text_5.9")
-    # only Experiment 2's cross-tabulation is calibration; Section 5.9's other numbers are not
+    # Experiment 2's cross-tabulation is calibration, and of Experiment 1's only the two
+    # preference counts Section 5.8.1 prints too; Section 5.9's other numbers are not
     assert calibrated == {
         "exp2_prefer_wizard",
         "exp2_prefer_negotiation",
         "exp2_no_preference",
         "exp2_preferred_the_more_human_like",
+        ("exp1_prefer_negotiation", "all/count"),
+        ("exp1_prefer_no_negotiation", "all/count"),
     }
     rows = compare(reported, "text_5.9", built.values, calibrated)
     rows = rows[rows["row"].str.startswith("exp2")].set_index(["row", "column"])
