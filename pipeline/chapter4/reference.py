@@ -90,7 +90,8 @@ def provenance_note(provenance: Mapping, fit_inputs: Mapping[str, Path]) -> str:
     cohort = {
         "bytes": "This run's fitting inputs are the ones they were fitted to.",
         "rounding": "This run's fitting inputs are the ones they were fitted to, to "
-        "floating-point rounding (this CPU's vector maths changes their last digits).",
+        "floating-point rounding (their bytes differ on this CPU; every column's sum agrees "
+        "to 1e-9).",
         "other": "This run's fitting inputs are NOT the ones they were fitted to (another "
         "seed, config or data): the fits describe that cohort, not this run's.",
     }[cohort_match(provenance, fit_inputs)]
