@@ -11,7 +11,7 @@ rule ann_search:
     output:
         "results/chapter4/ann/mlp_search.json",
     params:
-        fit_input=FIT_INPUT_DIR["individual"],
+        fit_input=lambda wildcards, input: Path(input.fit_input[0]).parent,
         seed=SEED,
         split=json.dumps(ANN_SPLIT, sort_keys=True),
         ann=json.dumps(ANN_SETTINGS, sort_keys=True),
@@ -34,7 +34,7 @@ rule fit_ann:
     output:
         "results/chapter4/ann/{network}_{experiment}.json",
     params:
-        fit_input=lambda wildcards: FIT_INPUT_DIR[wildcards.experiment],
+        fit_input=lambda wildcards, input: Path(input.fit_input[0]).parent,
         seed=SEED,
         split=json.dumps(ANN_SPLIT, sort_keys=True),
         ann=json.dumps(ANN_SETTINGS, sort_keys=True),

@@ -15,7 +15,7 @@ rule fit_policy:
         fit="results/chapter4/{model}/r{replicate}/fit.json",
         replay="results/chapter4/{model}/r{replicate}/replay.parquet",
     params:
-        fit_input=FIT_INPUT_DIR["individual"],
+        fit_input=lambda wildcards, input: Path(input.fit_input[0]).parent,
         checkpoint=lambda wildcards: f"results/chapter4/{wildcards.model}/r{wildcards.replicate}/checkpoint.pkl",
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
@@ -42,7 +42,7 @@ rule fit_negotiation:
         fit="results/chapter4/negotiation_{layer}/r{replicate}/fit.json",
         replay="results/chapter4/negotiation_{layer}/r{replicate}/replay.parquet",
     params:
-        fit_input=FIT_INPUT_DIR["dyadic"],
+        fit_input=lambda wildcards, input: Path(input.fit_input[0]).parent,
         checkpoint=lambda wildcards: (
             f"results/chapter4/negotiation_{wildcards.layer}/r{wildcards.replicate}/checkpoint.pkl"
         ),
@@ -71,7 +71,7 @@ rule score_colour:
         fit="results/chapter4/colour/fit.json",
         replay="results/chapter4/colour/replay.parquet",
     params:
-        fit_input=FIT_INPUT_DIR["individual"],
+        fit_input=lambda wildcards, input: Path(input.fit_input[0]).parent,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
@@ -115,8 +115,8 @@ rule chapter4_tables:
 rule reference_tables:
     input:
         shipped=REFERENCE_FITS,
-        individual_fit_input=f"{FIT_INPUT_DIR['individual']}/fit_input.parquet",
-        dyadic_fit_input=f"{FIT_INPUT_DIR['dyadic']}/fit_input.parquet",
+        individual_fit_input=fit_input("individual")[0],
+        dyadic_fit_input=fit_input("dyadic")[0],
         reported=config["reported"],
     output:
         outputs_of(registry.of_rule("reference_tables")),
@@ -124,7 +124,8 @@ rule reference_tables:
         registry=helpers.registry_entries(rule="reference_tables"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=f"reference fits of the synthetic motion cohort (data/chapter4/reference_fits)",
-        fit_input=FIT_INPUT_DIR,
+        individual=lambda wildcards, input: Path(input.individual_fit_input).parent,
+        dyadic=lambda wildcards, input: Path(input.dyadic_fit_input).parent,
         code=code("reference_tables"),
     conda:
         ENV
@@ -132,8 +133,8 @@ rule reference_tables:
         "logs/reference_tables.log",
     shell:
         "python -m pipeline reference-tables --shipped {params.shipped}"
-        " --individual-fit-input {params.fit_input[individual]}"
-        " --dyadic-fit-input {params.fit_input[dyadic]} --reported {input.reported}"
+        " --individual-fit-input {params.individual}"
+        " --dyadic-fit-input {params.dyadic} --reported {input.reported}"
         " --data-label {params.label:q} --tables-dir reports/tables --figures-dir reports/figures"
         " 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
@@ -151,7 +152,8 @@ rule reference_figures:
         registry=helpers.registry_entries(rule="reference_figures"),
         shipped=lambda wildcards, input: Path(input.shipped[0]).parent,
         label=MOTION_LABEL,
-        fit_input=FIT_INPUT_DIR,
+        individual=lambda wildcards, input: Path(input.individual_fit_input[0]).parent,
+        dyadic=lambda wildcards, input: Path(input.dyadic_fit_input[0]).parent,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
@@ -162,8 +164,8 @@ rule reference_figures:
         "logs/reference_figures.log",
     shell:
         "python -m pipeline chapter4-figures --shipped {params.shipped}"
-        " --individual-fit-input {params.fit_input[individual]}"
-        " --dyadic-fit-input {params.fit_input[dyadic]}"
+        " --individual-fit-input {params.individual}"
+        " --dyadic-fit-input {params.dyadic}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"
@@ -180,7 +182,8 @@ rule chapter4_figures:
     params:
         registry=helpers.registry_entries(rule="chapter4_figures"),
         label=MOTION_LABEL,
-        fit_input=FIT_INPUT_DIR,
+        individual=lambda wildcards, input: Path(input.individual_fit_input[0]).parent,
+        dyadic=lambda wildcards, input: Path(input.dyadic_fit_input[0]).parent,
         seed=SEED,
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
@@ -191,8 +194,8 @@ rule chapter4_figures:
         "logs/chapter4_figures.log",
     shell:
         "python -m pipeline chapter4-figures"
-        " --individual-fit-input {params.fit_input[individual]}"
-        " --dyadic-fit-input {params.fit_input[dyadic]}"
+        " --individual-fit-input {params.individual}"
+        " --dyadic-fit-input {params.dyadic}"
         " --distance-fit {input.distance} --negotiation-fit {input.negotiation}"
         " --seed {params.seed} --settings {params.settings:q}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

@@ -31,7 +31,7 @@ rule motion_fit_input:
         [str(p) for p in fit_input_paths("results/motion/{experiment}").values()],
     params:
         logs=lambda wildcards: MOTION_DIRS[wildcards.experiment],
-        out_dir=lambda wildcards: FIT_INPUT_DIR[wildcards.experiment],
+        out_dir=lambda wildcards, output: Path(output[0]).parent,
         factor=config["motion"]["downsample"],
         inputs=MOTION_DIGEST,
         code=code("motion_fit_input"),
@@ -49,7 +49,7 @@ rule dyad_interaction:
     output:
         f"{FIT_INPUT_DIR['dyadic']}/dyad_interaction.parquet",
     params:
-        logs=MOTION_DIRS["dyadic"],
+        logs=lambda wildcards, input: Path(input.logs[0]).parent,
         inputs=MOTION_DIGEST,
         code=code("dyad_interaction"),
     conda:
