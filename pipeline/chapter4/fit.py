@@ -20,7 +20,7 @@ import pandas as pd
 from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, regime_shares
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.measures.dyads import dyad_styles
-from pipeline.measures.motion import INTERACTION_FILE
+from pipeline.measures.motion import fit_input_paths
 
 
 def box(bounds: dict, names: Sequence[str]) -> np.ndarray:
@@ -70,7 +70,7 @@ def style_balanced_trials(
 def dyad_interaction(index: TrialIndex, fit_input: Path) -> pd.DataFrame:
     """Per dyad and trial of these scenes' dyads, as the dyadic fitting input holds it (the
     wrists' conflict episodes and both-moving share, `pipeline.measures.dyads`)."""
-    interaction = pd.read_parquet(Path(fit_input) / INTERACTION_FILE)
+    interaction = pd.read_parquet(fit_input_paths(fit_input, interaction=True)["interaction"])
     mine = interaction["group"].isin(set(index.frame["group"]))
     return interaction[mine].reset_index(drop=True)
 

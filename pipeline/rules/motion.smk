@@ -47,7 +47,7 @@ rule dyad_interaction:
     input:
         logs=motion_logs("dyadic"),
     output:
-        f"{FIT_INPUT_DIR['dyadic']}/dyad_interaction.parquet",
+        str(fit_input_paths(FIT_INPUT_DIR["dyadic"], interaction=True)["interaction"]),
     params:
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
         inputs=MOTION_DIGEST,
