@@ -72,6 +72,11 @@ jb-table: $(STAMP)  ## regenerate the Jarque-Bera critical values and their erro
 bench: $(STAMP)  ## dnf_core field-steps per second against a plain COSIVINA port (about 1 minute)
 	$(BIN)/python -m benchmarks.bench_field_steps
 
+# COSIVINA and cosivina_python are not dependencies: give their checkouts (Octave runs the first)
+bench-cosivina: $(STAMP)  ## dnf_core against COSIVINA under Octave and cosivina_python with numba
+	$(BIN)/python -m benchmarks.bench_cosivina --cosivina "$(COSIVINA_DIR)" \
+	  --cosivina-python "$(COSIVINA_PYTHON_DIR)"
+
 bench-motion: $(STAMP)  ## time, memory and disk size of the full synthetic motion cohort
 	$(BIN)/python -m benchmarks.bench_motion_cohort
 
