@@ -1,16 +1,20 @@
-"""Write a figure as PNG and PDF with its caption under the plot, reproducibly."""
+"""Write a figure as PNG and PDF with its caption under the plot, or an animation as a GIF,
+reproducibly."""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import animation  # noqa: E402
 
 from pipeline import registry  # noqa: E402
 from pipeline.exhibits.render import caption  # noqa: E402
+from pipeline.io import atomic_path  # noqa: E402
 
 CAPTION_POINTS = 7.5
 
@@ -49,3 +53,21 @@ def save_figure(
 ) -> None:
     """A registry figure with "Figure 5.2: <caption> <detail> Data: <label>." under it."""
     save(fig, f"{registry.title(figure_id)}: {caption(figure_id, data_label, detail)}", prefix)
+
+
+def save_animation(
+    fig: plt.Figure, draw: Callable[[int], None], frames: Iterable[int], path: Path, fps: int
+) -> None:
+    """Write draw(k) for each frame k as a GIF, atomically, and close fig. The layout is
+    computed once, on the first frame, and kept: a constrained layout redone for every
+    frame, and FuncAnimation's three draws a frame, were 90 % of an animation's time."""
+    frames = list(frames)
+    draw(frames[0])
+    fig.canvas.draw()
+    fig.set_layout_engine("none")
+    writer = animation.PillowWriter(fps=fps)
+    with atomic_path(path) as tmp, writer.saving(fig, tmp, dpi=fig.dpi):
+        for k in frames:
+            draw(k)
+            writer.grab_frame()
+    plt.close(fig)

@@ -15,7 +15,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import animation  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
 
@@ -29,7 +28,7 @@ from pipeline.chapter4.moments import (  # noqa: E402
 )
 from pipeline.chapter4.result import FitResult  # noqa: E402
 from pipeline.chapter4.run import FitJob  # noqa: E402
-from pipeline.io import atomic_path  # noqa: E402
+from pipeline.exhibits.figure_files import save_animation  # noqa: E402
 from pipeline.task_geometry import BLOCK_IDS, BLOCK_SIZE_M, COLOUR_OF_BLOCK, TABLE_SIZE_M  # noqa: E402
 
 # Fig 3.4's three regimes, in the parameters of Eq 4.2 (cells; the same values the dnf_core
@@ -180,10 +179,7 @@ def animate_trial(
             f"sample {k}: predicted {_label(predictions[trial, k])}, next {label}",
         )
 
-    movie = animation.FuncAnimation(fig, draw, frames=n, interval=1000 / fps)
-    with atomic_path(path) as tmp:
-        movie.save(tmp, writer=animation.PillowWriter(fps=fps))
-    plt.close(fig)
+    save_animation(fig, draw, range(n), path, fps)
 
 
 def model_figures(

@@ -8,11 +8,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import animation  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from pipeline.io import atomic_path  # noqa: E402
+from pipeline.exhibits.figure_files import save_animation  # noqa: E402
 from pipeline.task_geometry import BLOCK_IDS, BLOCK_SIZE_M, COLOUR_OF_BLOCK, TABLE_SIZE_M  # noqa: E402
 
 EXTENT = (-TABLE_SIZE_M[0] / 2, TABLE_SIZE_M[0] / 2, -TABLE_SIZE_M[1] / 2, TABLE_SIZE_M[1] / 2)
@@ -77,7 +76,4 @@ def animate_session(frames: dict, path, fps: int = 4) -> None:
             _draw(ax, frames, k, field, title)
 
     shown = range(0, len(frames["t"]), -(-len(frames["t"]) // MAX_FRAMES))
-    movie = animation.FuncAnimation(fig, draw, frames=shown, interval=1000 / fps)
-    with atomic_path(path) as tmp:
-        movie.save(tmp, writer=animation.PillowWriter(fps=fps))
-    plt.close(fig)
+    save_animation(fig, draw, shown, path, fps)
