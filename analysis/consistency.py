@@ -12,14 +12,16 @@ from __future__ import annotations
 from itertools import product
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from analysis.proportions import difference_of_proportions
 
 
 def p_from_f(f: float, df1: int, df2: int) -> float:
-    """Upper-tail p of an F statistic."""
-    return float(stats.f.sf(f, df1, df2))
+    """Upper-tail p of an F statistic: the function `scipy.stats.f.sf` evaluates, called
+    directly (the ledger evaluates it some 35,000 times, at 0.2 ms each through the
+    distribution object's argument checks)."""
+    return 1.0 if f < 0 else float(special.fdtrc(df1, df2, f))
 
 
 def anova_from_summary(

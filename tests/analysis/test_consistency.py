@@ -37,6 +37,16 @@ def test_hand_computed_two_group_table():
     assert p_from_f(4.0, 1, 2) == pytest.approx(1 - 2 / np.sqrt(6), rel=1e-12)
 
 
+def test_p_from_f_is_scipys_f_distribution_at_every_edge():
+    """The direct call gives scipy.stats.f.sf's numbers exactly, at its support's edges too."""
+    rng = np.random.default_rng(2)
+    f, df1, df2 = rng.gamma(1.0, 3.0, 500), rng.integers(1, 5, 500), rng.integers(2, 200, 500)
+    cases = list(zip(f, df1, df2, strict=True))
+    cases += [(0.0, 1, 10), (np.inf, 1, 10), (-1.0, 1, 3), (np.nan, 1, 3), (17.03, 1, 78)]
+    for f, df1, df2 in cases:
+        np.testing.assert_equal(p_from_f(f, df1, df2), float(stats.f.sf(f, df1, df2)))
+
+
 def test_d_from_f_and_pooled_d_agree():
     d = pooled_d(2.0, 1.0, 40, 1.5, 1.0, 40)
     assert d == pytest.approx(0.5)
