@@ -37,7 +37,11 @@ def _module_file(root: Path, module: str) -> Path | None:
     return None
 
 
-def _imports(root: Path, path: Path, module: str) -> set[str]:
+# Files are parsed once per process (`cache`): the Snakefile fingerprints some 30 steps whose
+# closures share most of their files (without it, 1,700 parses and 4 s of every Snakemake
+# start). A process that edits code must not fingerprint it before and after.
+@cache
+def _imports(root: Path, path: Path, module: str) -> frozenset[str]:
     """Project modules a file imports (anywhere in it), with their parent packages."""
     found: set[str] = set()
     package = module if path.name == "__init__.py" else module.rpartition(".")[0]
@@ -56,7 +60,7 @@ def _imports(root: Path, path: Path, module: str) -> set[str]:
             if name.split(".")[0] in PACKAGES and _module_file(root, name):
                 parts = name.split(".")
                 found |= {".".join(parts[: k + 1]) for k in range(len(parts))}
-    return found
+    return frozenset(found)
 
 
 @cache
@@ -74,7 +78,8 @@ def _closure(root: Path, module: str) -> frozenset[str]:
     return frozenset(seen)
 
 
-def _package_data(directory: Path) -> list[Path]:
+@cache
+def _package_data(directory: Path) -> tuple[Path, ...]:
     """Non-Python files of a package folder and of its sub-folders that are not packages."""
     out = []
     for path in directory.iterdir():
@@ -84,21 +89,22 @@ def _package_data(directory: Path) -> list[Path]:
             out.append(path)
         elif path.is_dir() and not (path / "__init__.py").exists():
             out += [p for p in path.rglob("*") if p.is_file() and "__pycache__" not in p.parts]
-    return out
+    return tuple(out)
 
 
-def _named_data(path: Path) -> set[Path]:
+@cache
+def _named_data(path: Path) -> frozenset[Path]:
     """The data files of a module's package folder that the module names in a string."""
     strings = [
         node.value
         for node in ast.walk(ast.parse(path.read_text(), filename=str(path)))
         if isinstance(node, ast.Constant) and isinstance(node.value, str)
     ]
-    return {
+    return frozenset(
         f
         for f in _package_data(path.parent)
         if f.name not in PARAMETER_FILES and any(f.name in s for s in strings)
-    }
+    )
 
 
 def code_files(root: Path, module: str) -> list[str]:
