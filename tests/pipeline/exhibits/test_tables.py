@@ -70,12 +70,20 @@ COUNT_BUILDERS = {"attitudes", "conflict_counts", "interview_crosstab", "car_ord
 NUMBER = r"-?\d+(?:\.\d+)?(?:e[-+]\d+)?"
 
 
-def test_every_printed_number_follows_the_registry_precision(data, root):
+@pytest.fixture(scope="module")
+def settings(root):
+    """The default config with a short sampler for the PyMC table: these tests read its
+    layout, not its posterior (100 draws instead of 1,000 take 10 s instead of 38 s)."""
+    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    settings["bayes_estimation"] |= {"draws": 100, "tune": 100}
+    return settings
+
+
+def test_every_printed_number_follows_the_registry_precision(data, settings):
     """No builder formats a number in code: with every spec of an entry's precision set to
     nine decimals, every number its table prints (alone, as "mean (STD=sd)", as an interval
     "[low, high]" or as a bound "+-b") has nine decimals (the MATLAB JB clamps, printed as the
     thesis prints them, aside)."""
-    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
     checked = 0
     for table_id, entry in registry.generic_tables().items():
         if "precision" not in entry.get("options", {}):
@@ -114,8 +122,7 @@ def test_descriptives_print_each_measure_at_its_own_precision(data):
     assert float(mean) == pytest.approx(value["value"], abs=0.05)
 
 
-def test_every_registry_entry_builds_and_renders(data, root):
-    settings = yaml.safe_load((root / "config" / "config.yaml").read_text())
+def test_every_registry_entry_builds_and_renders(data, settings):
     for table_id, entry in registry.generic_tables().items():
         built = build(entry, data, 0.05, registry.run_options(entry, settings))
         assert not built.display.empty and not built.values.empty
