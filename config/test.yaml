@@ -21,8 +21,8 @@ chapter4:
     participants: 4
 
 closed_loop:
-  participants: 6
-  calibration: {participants: 2, think_s: [0, 12]}  # brackets the target (94 and 591 s a session)
+  participants: 4
+  calibration: {participants: 1, think_s: [0, 12]}  # brackets the target (80 and 582 s a session)
   power: {resamples: 50}
 
 ann:
