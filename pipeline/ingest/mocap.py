@@ -1,8 +1,10 @@
 """Wrist tracks from other labs' motion capture into the motion logs' samples table.
 
-Two sources: C3D files (read with the maintained ``c3d`` package) and the marker CSV that
+Three sources: C3D files (read with the maintained ``c3d`` package), the marker CSV that
 Vicon Nexus exports ("Trajectories": a rate line, a marker-name line, a Frame/Sub Frame/X/Y/Z
-line and a units line). Each trial's wrist marker is converted to the project's conventions
+line and a units line) and the CSV that OptiTrack Motive exports (a key-value line with the
+export frame rate and the length units, then Type, Name, ID, kind and Frame/Time/X/Y/Z lines).
+Each trial's wrist marker is converted to the project's conventions
 (docs/real_data.md, "Motion logs"): metres from the file's declared units, the table frame
 (origin at the table centre, x along the table) from the lab frame by an origin and a
 rotation about the vertical, seconds from the first frame, and the sampling rate the
@@ -35,7 +37,9 @@ MANIFEST_COLUMNS = (
     "trial",
     "agent",
 )
-FORMATS = ("c3d", "vicon_csv")
+FORMATS = ("c3d", "vicon_csv", "motive_csv")
+MOTIVE_UNITS = {"meters": 1.0, "centimeters": 1e-2, "millimeters": 1e-3}
+MOTIVE_POINTS = {"Marker", "Rigid Body", "Rigid Body Marker", "Bone", "Bone Marker"}
 
 
 @dataclass(frozen=True)
@@ -85,7 +89,7 @@ def _marker_index(labels: list[str], marker: str, path: Path) -> int:
     hits = [k for k, name in enumerate(names) if name == marker]
     if not hits:
         raise InputError(
-            f"{path}: no marker {marker!r}; the file has {', '.join(n for n in names if n)}"
+            f"{path}: no marker {marker!r}; the file has {', '.join(f for f in full if f)}"
         )
     if len(hits) > 1:
         shared = ", ".join(full[k] for k in hits)
@@ -154,6 +158,98 @@ def read_vicon_csv(path: Path | str, marker: str) -> Track:
     return Track(values * scale, rate)
 
 
+def _motive_header(lines: list[list[str]], path: Path) -> tuple[float, float, dict[str, int]]:
+    """(export frame rate, metres per length unit, {"Type"/"Name"/"Frame": line index})."""
+    if not lines or lines[0][:1] != ["Format Version"]:
+        raise InputError(
+            f"{path}: line 1 is {lines[0][:2] if lines else []}; expected an OptiTrack Motive "
+            "CSV export (Format Version, ..., Export Frame Rate, ..., Length Units, ...)"
+        )
+    meta = dict(zip(lines[0][0::2], lines[0][1::2], strict=False))
+    try:
+        rate = float(meta["Export Frame Rate"])
+    except (KeyError, ValueError):
+        raise InputError(f"{path}: line 1 has no number after 'Export Frame Rate'") from None
+    units = meta.get("Length Units", "")
+    if units.strip().lower() not in MOTIVE_UNITS:
+        raise InputError(
+            f"{path}: line 1 says the Length Units are {units.strip()!r}; "
+            f"expected one of {', '.join(u.title() for u in MOTIVE_UNITS)}"
+        )
+    rows = {}
+    for key, test in (
+        ("Type", lambda row: row[1:2] == ["Type"]),
+        ("Name", lambda row: row[1:2] == ["Name"]),
+        ("Frame", lambda row: row[:2] == ["Frame", "Time (Seconds)"]),
+    ):
+        found = [k for k, row in enumerate(lines[:12]) if test(row)]
+        if not found:
+            raise InputError(f"{path}: no {key!r} line in the header (its first 12 lines)")
+        rows[key] = found[0]
+    return rate, MOTIVE_UNITS[units.strip().lower()], rows
+
+
+def read_motive_csv(path: Path | str, marker: str) -> Track:
+    """`marker`'s track (a marker, or a rigid body's or bone's position) from an OptiTrack
+    Motive CSV export; empty cells are NaN, and so are frames the export skipped. Motive's
+    global frame is Y-up; the track is returned Z-up, (x, y, z) -> (x, -z, y), a rotation
+    about x that keeps the frame right-handed, so the table frame's vertical is z as for the
+    other formats."""
+    path = Path(path)
+    try:
+        lines = list(csv.reader(read_text(path).splitlines()))
+    except OSError as err:
+        raise InputError(f"{path}: cannot read ({err})") from None
+    rate, scale, at = _motive_header(lines, path)
+    types, names, axes = lines[at["Type"]], lines[at["Name"]], lines[at["Frame"]]
+    kinds = lines[at["Frame"] - 1]
+
+    def cell(row: list[str], c: int) -> str:
+        return row[c] if c < len(row) else ""
+
+    # the X column of every tracked position, the only columns a marker name can pick
+    labels = [
+        cell(names, c)
+        if cell(types, c) in MOTIVE_POINTS and cell(kinds, c) == "Position" and axis == "X"
+        else ""
+        for c, axis in enumerate(axes)
+    ]
+    first = _marker_index(labels, marker, path)
+    if axes[first : first + 3] != ["X", "Y", "Z"]:
+        raise InputError(
+            f"{path}: line {at['Frame'] + 1}, columns {first + 1}-{first + 3}: expected X, Y, Z"
+        )
+    data = [(at["Frame"] + 2 + i, r) for i, r in enumerate(lines[at["Frame"] + 1 :])]
+    data = [(line, r) for line, r in data if any(c.strip() for c in r)]
+    if not data:
+        raise InputError(f"{path}: no frames after line {at['Frame'] + 1}")
+    times, values = [], []
+    for line, row in data:
+        cells = [cell(row, c).strip() for c in range(first, first + 3)]
+        try:
+            times.append(float(cell(row, 1)))
+            values.append([float(c) if c else np.nan for c in cells])
+        except ValueError:
+            raise InputError(
+                f"{path}: line {line}: the time {cell(row, 1)!r} and columns "
+                f"{first + 1}-{first + 3} {cells} should be numbers"
+            ) from None
+    # rows go to their frame of the export rate by their time (frame numbers count the
+    # capture's frames, which differ when the export rate is lower)
+    position = (np.asarray(times) - times[0]) * rate
+    index = np.rint(position).astype(int)
+    off_grid = np.abs(position - index) > 0.01
+    if off_grid.any() or (np.diff(index) <= 0).any():
+        k = int(np.argmax(off_grid)) if off_grid.any() else int(np.argmax(np.diff(index) <= 0)) + 1
+        raise InputError(
+            f"{path}: line {data[k][0]}: time {times[k]!r} s is off the {rate:g} Hz frame grid "
+            f"that starts at {times[0]!r} s (the export frame rate), or not after the line before"
+        )
+    y_up = np.full((index[-1] + 1, 3), np.nan)
+    y_up[index] = values
+    return Track(np.column_stack([y_up[:, 0], -y_up[:, 2], y_up[:, 1]]) * scale, rate)
+
+
 def resample(track: Track, rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
     """(t, xyz) at rate_hz from t = 0: linear between the two frames around each time, NaN
     when either was lost. Written here because the libraries' interpolators bridge gaps."""
@@ -169,7 +265,7 @@ def resample(track: Track, rate_hz: float) -> tuple[np.ndarray, np.ndarray]:
     return t, np.where(fraction[:, None] == 0, track.xyz[left], between)
 
 
-READERS = {"c3d": read_c3d, "vicon_csv": read_vicon_csv}
+READERS = {"c3d": read_c3d, "vicon_csv": read_vicon_csv, "motive_csv": read_motive_csv}
 
 
 def samples_from_manifest(
