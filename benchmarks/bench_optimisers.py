@@ -35,17 +35,28 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "reports" / "benchmarks"
 
 
-def _profiles(section: dict, evaluations: int) -> dict[str, dict]:
+def _profiles(section: dict, evaluations: int, populations: list[int]) -> dict[str, dict]:
+    """The GA at the thesis's settings, and IPOP-CMA-ES at the default profile's settings
+    with each of the given first-run populations (the default's own when none is given)."""
     thesis = section["profiles"]["thesis"]
     population = thesis["population"]
     elite = max(1, int(np.ceil(0.05 * population)))
+    quick = section["profiles"]["quick"]
+    ipop = {
+        f"IPOP-CMA-ES, population {p}" + (" (the default)" if p == quick["population"] else ""): {
+            **quick,
+            "evaluations": evaluations,
+            "population": p,
+        }
+        for p in populations or [quick["population"]]
+    }
     return {
         "GA (the thesis's settings)": {
             **thesis,
             "max_generations": max(0, (evaluations - population) // (population - elite)),
             "stall_generations": 10**6,  # the budget alone ends it, as CMA-ES's
         },
-        "IPOP-CMA-ES (the default)": {**section["profiles"]["quick"], "evaluations": evaluations},
+        **ipop,
     }
 
 
@@ -53,6 +64,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--evaluations", type=int, default=1500)
     parser.add_argument("--seeds", type=int, default=5)
+    parser.add_argument(
+        "--ipop-populations", type=int, nargs="*", default=[],
+        help="first-run populations of IPOP-CMA-ES to compare (default: the quick profile's)",
+    )  # fmt: skip
     args = parser.parse_args()
     config = pipeline_config.load(ROOT / "config/config.yaml")
     section = config["chapter4"]
@@ -80,7 +95,7 @@ def main() -> None:
     )
     runs = []
     with tempfile.TemporaryDirectory() as scratch:
-        for name, profile in _profiles(section, args.evaluations).items():
+        for name, profile in _profiles(section, args.evaluations, args.ipop_populations).items():
             for replicate in range(1, args.seeds + 1):
                 start = time.perf_counter()
                 optimum = minimise(
@@ -109,7 +124,7 @@ def main() -> None:
     (OUT / "optimisers.json").write_text(json.dumps(runs, indent=1) + "\n")
     fig, ax = plt.subplots(figsize=(7, 4))
     for colour, name in zip(
-        ("tab:orange", "tab:blue"), dict.fromkeys(r["optimiser"] for r in runs), strict=True
+        plt.get_cmap("tab10").colors[1:], dict.fromkeys(r["optimiser"] for r in runs), strict=False
     ):
         for k, run in enumerate(r for r in runs if r["optimiser"] == name):
             trace = np.array(run["trace"])
@@ -125,9 +140,11 @@ def main() -> None:
         mine = [r for r in runs if r["optimiser"] == name]
         errors = np.array([r["train_error"] for r in mine])
         tests = np.array([r["test_accuracy"] for r in mine])
+        per_evaluation = sum(r["seconds"] for r in mine) / sum(r["evaluations"] for r in mine)
         print(
             f"{name}: training error median {np.median(errors):.4f}, worst {errors.max():.4f}; "
-            f"test accuracy median {np.median(tests):.2f}%, worst {tests.min():.2f}%"
+            f"test accuracy median {np.median(tests):.2f}%, worst {tests.min():.2f}%; "
+            f"{1000 * per_evaluation:.0f} ms an evaluation"
         )
 
 
