@@ -100,6 +100,23 @@ def _marker_index(labels: list[str], marker: str, path: Path) -> int:
     return hits[0]
 
 
+def _c3d_point_units(param, k: int, labels: list[str], path: Path) -> tuple[str, str]:
+    """Point `k`'s units and where the file says them. POINT:UNITS is one string for all
+    points, or (as Optotrak's exports write it) a 2-D character array with one entry per
+    point, which the c3d package reads as an array of strings."""
+    if param is None:
+        raise InputError(f"{path}: no POINT:UNITS parameter; expected the units of the points")
+    if len(param.dimensions) < 2:
+        return param.string_value, "POINT:UNITS"
+    entries = [str(u) for u in np.ravel(param.string_array)]
+    if len(entries) != len(labels):
+        raise InputError(
+            f"{path}: POINT:UNITS has {len(entries)} entries for {len(labels)} points; "
+            "expected one string for all points or one per point"
+        )
+    return entries[k], f"POINT:UNITS entry {k + 1} ({labels[k].strip()})"
+
+
 def read_c3d(path: Path | str, marker: str) -> Track:
     """A C3D file's `marker` track; residual < 0 (the C3D mark of an invalid point) is NaN."""
     import c3d  # imported here: only the importer needs it
@@ -110,8 +127,8 @@ def read_c3d(path: Path | str, marker: str) -> Track:
             warnings.filterwarnings("ignore", "No analog data", UserWarning)  # markers only
             reader = c3d.Reader(handle)
             labels = list(reader.point_labels)
-            units = reader.get_string("POINT:UNITS")
             k = _marker_index(labels, marker, path)
+            units, where = _c3d_point_units(reader.get("POINT:UNITS"), k, labels, path)
             frames = [points[k].copy() for _, points, _ in reader.read_frames()]
             rate = float(reader.point_rate)
     except (OSError, ValueError, AttributeError, IndexError, struct.error) as err:
@@ -119,7 +136,7 @@ def read_c3d(path: Path | str, marker: str) -> Track:
             raise
         raise InputError(f"{path}: not a readable C3D file ({err})") from None
     points = np.array(frames, dtype=float).reshape(-1, 5)
-    xyz = points[:, :3] * _metres_per_unit(units, path, "POINT:UNITS")
+    xyz = points[:, :3] * _metres_per_unit(units, path, where)
     xyz[points[:, 3] < 0] = np.nan
     return Track(xyz, rate)
 

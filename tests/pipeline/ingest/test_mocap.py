@@ -32,10 +32,15 @@ def _path_mm(k: np.ndarray) -> np.ndarray:
     return np.column_stack([100.0 + k, -150.0 + 0 * k, 100.0 + 0 * k])
 
 
-def _write_c3d(path, units="mm  "):
+def _write_c3d(path, units="mm  ", per_point=None):
+    """RWRA on _path_mm and LWRA at the origin; `per_point` writes POINT:UNITS as a 4 x 2
+    character array, one entry per point, as Optotrak's exports do."""
     import c3d
 
     writer = c3d.Writer(point_rate=RATE, point_units=units)
+    if per_point is not None:
+        cells = "".join(u.ljust(4) for u in per_point)
+        writer.point_group.add_str("UNITS", "units per point", cells, 4, len(per_point))
     writer.set_point_labels(["RWRA", "LWRA"])
     frames = []
     for k, xyz in enumerate(_path_mm(np.arange(FRAMES))):
@@ -108,6 +113,24 @@ def test_a_track_is_read_in_metres_with_the_lost_frame_lost(tmp_path, kind):
         assert np.isnan(track.xyz[SKIPPED]).all()
     np.testing.assert_allclose(track.xyz[kept], expected[kept], atol=1e-7)
     assert np.isnan(track.xyz[LOST]).all()
+
+
+def test_a_c3d_file_with_units_per_point_scales_each_point_by_its_own(tmp_path):
+    _write_c3d(tmp_path / "mm.c3d", per_point=["mm", "cm"])
+    _write_c3d(tmp_path / "cm.c3d", per_point=["cm", "mm"])
+    in_mm = read_c3d(tmp_path / "mm.c3d", "RWRA").xyz
+    in_cm = read_c3d(tmp_path / "cm.c3d", "RWRA").xyz
+    kept = np.arange(FRAMES) != LOST
+    np.testing.assert_allclose(in_mm[kept], _path_mm(np.arange(FRAMES))[kept] / 1000, atol=1e-7)
+    np.testing.assert_allclose(in_cm[kept], 10 * in_mm[kept], rtol=1e-6)
+    _write_c3d(tmp_path / "inch.c3d", per_point=["mm", "in"])
+    with pytest.raises(
+        InputError, match=r"inch\.c3d: POINT:UNITS entry 2 \(LWRA\) says the units are 'in'"
+    ):
+        read_c3d(tmp_path / "inch.c3d", "LWRA")
+    _write_c3d(tmp_path / "three.c3d", per_point=["mm", "mm", "mm"])
+    with pytest.raises(InputError, match=r"three\.c3d: POINT:UNITS has 3 entries for 2 points"):
+        read_c3d(tmp_path / "three.c3d", "RWRA")
 
 
 def test_a_motive_export_is_turned_z_up_and_its_subjects_told_apart(tmp_path):
