@@ -5,7 +5,7 @@ participants, models and layers) in ``pipeline.motion_study``: a rule's code fin
 follows its imports, so the model fits do not rerun when a label of Chapters 5-6 changes.
 
 Kept in ``pipeline`` and handed to ``dnf_core``/``analysis`` as plain values, never
-hard-coded inside them (../DESIGN.md section 3).
+hard-coded inside them (README.md, "Layout": imports point down).
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 The thesis gives no dimensions of its table, template or blocks, so every length below
 is an ASSUMPTION, stated once here and handed to the simulator, the checks and (later)
-the DNF core as plain arrays (../DESIGN.md section 3).
+the DNF core as plain arrays (docs/real_data.md, "Motion logs").
 
 Table frame: metres, origin at the table centre, x along the table's length, y across
 it (participant p1 sits at y < 0 facing +y, p2 at y > 0 facing -y), z up from the top.

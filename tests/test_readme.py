@@ -28,3 +28,21 @@ def test_every_relative_link_of_the_readme_and_docs_resolves():
             if "://" in target:
                 continue
             assert (page.parent / target).exists(), f"{page.name} links to missing {target}"
+
+
+def test_every_page_the_code_names_is_in_the_repository():
+    """Docstrings and comments point to pages a clone has (README.md, docs/*.md), never to
+    files outside the checkout."""
+    named = re.compile(r"(?<![\w/.-])((?:\.\./)*(?:docs/[\w-]+|[A-Z][A-Z_]+)\.md)\b")
+    packages = ("analysis", "dnf_core", "pipeline", "benchmarks", "scripts", "tests")
+    sources = [p for package in packages for p in sorted((ROOT / package).rglob("*.py"))]
+    sources.remove(ROOT / "tests" / "test_readme.py")  # its patterns name no page
+    sources += [ROOT / "Snakefile", *sorted((ROOT / "pipeline" / "rules").glob("*.smk"))]
+    missing = [
+        f"{source.relative_to(ROOT)}: {page}"
+        for source in sources
+        for page in named.findall(source.read_text())
+        if not (ROOT / page).resolve().is_relative_to(ROOT.resolve())
+        or not (ROOT / page).is_file()
+    ]
+    assert len(sources) > 100 and not missing, missing

@@ -1,1 +1,1 @@
-"""Ingest: the schemas of every input and their validation (../DESIGN.md section 3)."""
+"""Ingest: the schemas of every input and their validation (docs/real_data.md)."""

@@ -1,4 +1,4 @@
-"""Schemas of the HRC tables (../DESIGN.md section 3) and their validation at ingest.
+"""Schemas of the HRC tables (docs/real_data.md) and their validation at ingest.
 
 pandera does the checking; this module turns its failure cases into one message per
 problem that names the file, the column, the rows (1-based data rows and file lines) and

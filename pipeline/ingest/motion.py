@@ -1,4 +1,4 @@
-"""Schemas of the motion logs (../DESIGN.md section 3) and their checks at ingest.
+"""Schemas of the motion logs (docs/real_data.md) and their checks at ingest.
 
 One set of four Parquet files per experiment: samples (the 100 Hz wrist tracks), blocks
 (each trial's initial layout), picks (grasp and place events) and participants. pandera

@@ -1,6 +1,6 @@
 """The reproduction ledger: every reported number beside what recomputes it, and how.
 
-Kinds (../DESIGN.md section 7): ``derived`` from the thesis's own other numbers (each
+Kinds (docs/ledger.md): ``derived`` from the thesis's own other numbers (each
 check evaluated over the rounding intervals of its inputs, like statcheck); ``data`` from
 the input data; ``by-construction`` where the synthetic cohort was calibrated to it;
 ``setting`` for a value copied from the config (never a match of any kind); ``design``

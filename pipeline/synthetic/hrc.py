@@ -7,7 +7,7 @@ random order per session). Per-participant summaries are drawn as correlated nor
 allows (whole blocks, whole conflicts, Likert means in steps of 1/items, tenths of a
 second) so their means and SDs round to the calibration targets, and finally spread over
 characters and questionnaire items. Writes the ``hrc_characters`` and
-``questionnaire_items`` contracts of ../DESIGN.md section 3.
+``questionnaire_items`` schemas of docs/real_data.md.
 """
 
 from __future__ import annotations

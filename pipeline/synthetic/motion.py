@@ -1,6 +1,6 @@
 """Seeded simulator of the human-human pick-and-place experiments (Sections 4.1-4.4).
 
-It writes the four motion-log tables of ../DESIGN.md section 3 (samples, blocks, picks,
+It writes the four motion-log tables of docs/real_data.md (samples, blocks, picks,
 participants) for the individual experiment (15 participants per condition) and the dyadic
 one (12 dyads per condition). It is a model of the experiments, not of their results:
 
