@@ -56,15 +56,18 @@ check-slurm: $(STAMP)  ## the test config locally and on a one-node Slurm: manif
 	  --config-settings editable_mode=compat
 	scripts/slurm-single-node start
 	$(MAKE) --no-print-directory clean
-	$(SNAKEMAKE) --configfile config/test.yaml
+	start=$$(date +%s) && $(SNAKEMAKE) --configfile config/test.yaml && \
+	  echo $$(( $$(date +%s) - start )) > .seconds.local
 	cp reports/manifest.sha256 .manifest.local
 	$(MAKE) --no-print-directory clean
-	SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --profile profiles/slurm-local \
-	  --logger hrc-console --configfile config/test.yaml || { scripts/slurm-single-node stop; exit 1; }
+	start=$$(date +%s) && { SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --profile profiles/slurm-local \
+	  --logger hrc-console --configfile config/test.yaml || { scripts/slurm-single-node stop; exit 1; }; } && \
+	  echo $$(( $$(date +%s) - start )) > .seconds.slurm
 	scripts/slurm-single-node stop
 	diff .manifest.local reports/manifest.sha256
-	@echo "the test config locally and through Slurm: identical manifests ($$(wc -l < reports/manifest.sha256) files)"
-	rm -f .manifest.local
+	@echo "the test config locally and through Slurm: identical manifests ($$(wc -l < reports/manifest.sha256) files);" \
+	  "$$(cat .seconds.local) s locally, $$(cat .seconds.slurm) s through Slurm"
+	rm -f .manifest.local .seconds.local .seconds.slurm
 
 jb-table: $(STAMP)  ## regenerate the Jarque-Bera critical values and their errors (about 50 minutes on two cores)
 	OMP_NUM_THREADS=1 $(BIN)/python scripts/make_jb_table.py --jobs $(CORES)

@@ -23,6 +23,9 @@ except InputError as err:
     sys.exit(f"error: {err}")
 
 
+# Rules carry a `group` (inputs, hrc_inputs, exhibits) that only a cluster run uses
+# (a local run ignores groups): with the Slurm profiles' group-components each group's short
+# jobs go to the cluster as one job instead of dozens of a few seconds each.
 include: "pipeline/rules/common.smk"
 include: "pipeline/rules/inputs.smk"
 include: "pipeline/rules/hrc.smk"

@@ -372,3 +372,41 @@ def test_the_closed_loop_source_builds_a_table_from_the_sessions(workdir):
     assert counts["synthetic_hrc"] == 1  # questionnaires and the car task stay calibrated
     assert "data/raw/closed_loop/hrc_characters.csv" in result.stdout
     assert "--simulated exp1 exp2" in result.stdout  # their objective numbers are data
+
+
+# The rules a Slurm run sends alone: each runs long enough that its own job costs little.
+ALONE_ON_SLURM = {
+    "all",
+    "ann_search",
+    "calibrate_pace",
+    "closed_loop_input",
+    "closed_loop_sessions",
+    "fit_ann",
+    "fit_negotiation",
+    "fit_policy",
+    "recover",
+}
+
+
+@pytest.mark.parametrize("hrc", ["synthetic", "closed_loop"])
+def test_the_slurm_profiles_send_the_short_jobs_as_three_group_jobs(workdir, hrc):
+    """The rules' groups with the profiles' group-components form valid group jobs (no path
+    leaves a group and comes back, which Snakemake refuses) for either HRC source."""
+    profiles = [
+        yaml.safe_load((ROOT / "profiles" / name / "config.yaml").read_text())
+        for name in ("slurm", "slurm-local")
+    ]
+    assert profiles[0]["group-components"] == profiles[1]["group-components"]
+    components = [f"{k}={v}" for k, v in profiles[0]["group-components"].items()]
+    (workdir / "config" / "source.yaml").write_text(f"input:\n  hrc: {hrc}\n")
+    result = snakemake(
+        workdir, "-n", "--group-components", *components, "--configfile", "config/source.yaml"
+    )
+    assert result.returncode == 0, result.stdout
+    assert sorted(re.findall(r"Group job (\w+) ", result.stdout)) == [
+        "exhibits",
+        "hrc_inputs",
+        "inputs",
+    ]
+    alone = set(re.findall(r"^rule (\w+):", result.stdout, re.M))  # group members are indented
+    assert alone <= ALONE_ON_SLURM and {"fit_policy", "closed_loop_sessions"} <= alone

@@ -64,6 +64,8 @@ rule ann_tables:
         registry=helpers.registry_entries(rule="ann_tables"),
         label=MOTION_LABEL,
         code=code("ann_tables"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:

@@ -76,6 +76,8 @@ rule score_colour:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
         code=code("score_colour"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -99,6 +101,8 @@ rule chapter4_tables:
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
         code=code("chapter4_tables"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -127,6 +131,8 @@ rule reference_tables:
         individual=lambda wildcards, input: Path(input.individual_fit_input).parent,
         dyadic=lambda wildcards, input: Path(input.dyadic_fit_input).parent,
         code=code("reference_tables"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -158,6 +164,8 @@ rule reference_figures:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
         code=code("chapter4_figures"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -188,6 +196,8 @@ rule chapter4_figures:
         settings=json.dumps(CHAPTER4_SETTINGS, sort_keys=True),
         inputs=MOTION_DIGEST,
         code=code("chapter4_figures"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -229,6 +239,8 @@ rule recovery_exhibits:
         registry=helpers.registry_entries(rule="recovery_exhibits"),
         label=f"synthetic recovery cohorts, seed {SEED}",
         code=code("recovery_exhibits"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:

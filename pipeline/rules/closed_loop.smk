@@ -93,6 +93,8 @@ rule closed_loop_exhibits:
         alpha=config["analysis"]["alpha"],
         label=CLOSED_LOOP_LABEL,
         code=code("closed_loop_exhibits"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -121,6 +123,8 @@ rule closed_loop_power:
         alpha=config["analysis"]["alpha"],
         label=SPREADS_LABEL,
         code=code("closed_loop_power"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -143,6 +147,8 @@ rule rope_sensitivity:
         bayes=json.dumps(registry.for_table(config["bayes"], "5.10"), sort_keys=True),
         label=SPREADS_LABEL,
         code=code("rope_sensitivity"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:

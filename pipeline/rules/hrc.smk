@@ -16,6 +16,8 @@ if SYNTHETIC_HRC:
             rho=config["synthetic"]["hrc"]["within_subject_correlation"],
             orders=f"--orders {CAR_ORDERS}" if CAR_ORDERS else "",
             code=code("synthesise_hrc"),
+        group:
+            "inputs"
         conda:
             ENV
         log:
@@ -38,6 +40,8 @@ if config["input"]["interviews"] == "synthetic":
             n=config["synthetic"]["hrc"]["n_participants"],
             agreement=config["synthetic"]["interviews"]["agreement"],
             code=code("synthesise_interviews"),
+        group:
+            "inputs"
         conda:
             ENV
         log:
@@ -57,6 +61,8 @@ rule hrc_measures:
     params:
         inputs=HRC_DIGEST,
         code=code("measure"),
+    group:
+        "hrc_inputs"
     conda:
         ENV
     log:

@@ -18,6 +18,8 @@ rule validate_hrc:
         interviews_kind=INTERVIEWS_KIND,
         inputs=HRC_DIGEST,
         code=code("validate"),
+    group:
+        "hrc_inputs"
     conda:
         ENV
     log:
@@ -42,6 +44,8 @@ rule validate_motion:
         kind=MOTION_KIND,
         inputs=MOTION_DIGEST,
         code=code("validate_motion"),
+    group:
+        "inputs"
     conda:
         ENV
     log:

@@ -15,6 +15,8 @@ if SYNTHETIC_MOTION:
             settings=json.dumps(config["synthetic"]["motion"], sort_keys=True),
             out_dir=lambda wildcards: f"data/raw/synthetic/motion/{wildcards.experiment}",
             code=code("synthesise_motion"),
+        group:
+            "inputs"
         conda:
             ENV
         log:
@@ -35,6 +37,8 @@ rule motion_fit_input:
         factor=config["motion"]["downsample"],
         inputs=MOTION_DIGEST,
         code=code("motion_fit_input"),
+    group:
+        "inputs"
     conda:
         ENV
     log:
@@ -52,6 +56,8 @@ rule dyad_interaction:
         logs=lambda wildcards, input: Path(input.logs[0]).parent,
         inputs=MOTION_DIGEST,
         code=code("dyad_interaction"),
+    group:
+        "inputs"
     conda:
         ENV
     log:
@@ -71,6 +77,8 @@ rule motion_summary:
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
         code=code("motion_summary"),
+    group:
+        "inputs"
     conda:
         ENV
     log:
@@ -92,6 +100,8 @@ rule motion_figure:
         label=MOTION_LABEL,
         inputs=MOTION_DIGEST,
         code=code("motion_figure"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:

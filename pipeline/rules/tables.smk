@@ -24,6 +24,8 @@ rule table:
         prefix=lambda wildcards: f"reports/tables/{wildcards.table}",
         inputs=HRC_DIGEST,
         code=code("table"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -47,6 +49,8 @@ rule figure:
         prefix=lambda wildcards: f"reports/figures/{wildcards.figure}",
         inputs=HRC_DIGEST,
         code=code("figure"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -71,6 +75,8 @@ rule ledger:
         alpha=config["analysis"]["alpha"],
         real=" --real-data" if REAL_DATA else "",
         code=code("ledger"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -97,6 +103,8 @@ rule report:
         config=json.dumps(config),  # the whole config, shown as the run's provenance
         inputs=HRC_DIGEST + MOTION_DIGEST,
         code=code("report"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
@@ -124,6 +132,8 @@ rule manifest:
         "reports/manifest.sha256",
     params:
         code=code("tools"),
+    group:
+        "exhibits"
     conda:
         ENV
     log:
