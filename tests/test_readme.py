@@ -42,7 +42,6 @@ def test_every_page_the_code_names_is_in_the_repository():
         f"{source.relative_to(ROOT)}: {page}"
         for source in sources
         for page in named.findall(source.read_text())
-        if not (ROOT / page).resolve().is_relative_to(ROOT.resolve())
-        or not (ROOT / page).is_file()
+        if not (ROOT / page).resolve().is_relative_to(ROOT.resolve()) or not (ROOT / page).is_file()
     ]
     assert len(sources) > 100 and not missing, missing
