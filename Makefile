@@ -10,7 +10,7 @@ CORES ?= 2
 # scripts/run-pipeline makes a killed run resume without manual steps.
 SNAKEMAKE := SNAKEMAKE_BIN=$(BIN)/snakemake scripts/run-pipeline --cores $(CORES) --logger hrc-console
 
-.PHONY: reproduce test env lint dry-run ci-run check-reproducible check-browser check-slurm jb-table bench bench-motion \
+.PHONY: reproduce test env lint dry-run ci-run check-reproducible check-browser check-slurm check-shapes jb-table bench bench-motion \
   bench-fits bench-sessions clean
 
 $(STAMP): pyproject.toml requirements.lock
@@ -69,6 +69,9 @@ check-slurm: $(STAMP)  ## the test config locally and on a one-node Slurm: manif
 	  "$$(cat .seconds.local) s locally, $$(cat .seconds.slurm) s through Slurm"
 	rm -f .manifest.local .seconds.local .seconds.slurm
 
+check-shapes: $(STAMP)  ## every HRC dataset shape (6-40 per experiment, car task or not, an experiment left out) to the report
+	$(BIN)/python scripts/check_shapes.py --cores $(CORES)
+
 jb-table: $(STAMP)  ## regenerate the Jarque-Bera critical values and their errors (about 50 minutes on two cores)
 	OMP_NUM_THREADS=1 $(BIN)/python scripts/make_jb_table.py --jobs $(CORES)
 
@@ -101,4 +104,4 @@ check-browser: $(STAMP)  ## reports/report.html in headless Chromium: errors, im
 
 clean:  ## remove generated outputs (not the environment)
 	rm -rf reports/tables reports/figures reports/comparison reports/ledger.csv reports/claims.csv reports/ledger.md \
-	  reports/report.html reports/first_screen.png reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop
+	  reports/report.html reports/first_screen.png reports/manifest.sha256 results logs data/raw/synthetic data/raw/closed_loop data/raw/shapes
