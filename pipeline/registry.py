@@ -70,6 +70,16 @@ def compared(entry: Mapping) -> bool:
     return entry["id"] in tables() and ("rule" not in entry or entry["reported"] != "none")
 
 
+def input_of(entry: Mapping) -> str:
+    """The run input an exhibit's numbers are computed from, as `input` names it in the
+    config: 'motion' (Chapter 4), 'interviews', 'reported' (counts the thesis prints), else
+    'hrc' (the characters and questionnaires, the car task's too)."""
+    if entry["chapter"] == "4":
+        return "motion"
+    dataset = entry.get("dataset", "measures")
+    return dataset if dataset in ("interviews", "reported") else "hrc"
+
+
 def outputs(entry: Mapping) -> list[str]:
     """The files an exhibit's rule writes for it."""
     if entry["id"] in tables():

@@ -410,3 +410,28 @@ def test_the_slurm_profiles_send_the_short_jobs_as_three_group_jobs(workdir, hrc
     ]
     alone = set(re.findall(r"^rule (\w+):", result.stdout, re.M))  # group members are indented
     assert alone <= ALONE_ON_SLURM and {"fit_policy", "closed_loop_sessions"} <= alone
+
+
+def test_only_the_comparisons_of_real_inputs_are_marked_real_for_the_claims(workdir):
+    """Own HRC files beside the synthetic motion logs and interviews: the ledger marks the
+    Chapter 5-6 and Appendix A comparisons real, and neither Chapter 4's nor the interviews'."""
+    for name in ("characters", "questionnaire"):
+        (workdir / "data" / "own").mkdir(exist_ok=True)
+        (workdir / "data" / "own" / f"{name}.csv").write_text("participant\n")
+    (workdir / "config" / "own.yaml").write_text(
+        "input:\n  hrc: {characters: data/own/characters.csv,"
+        " questionnaire: data/own/questionnaire.csv}\n"
+    )
+    own = snakemake(workdir, "-n", "-p", "reports/ledger.csv", "--configfile", "config/own.yaml")
+    assert own.returncode == 0, own.stdout
+    command = next(ln for ln in own.stdout.splitlines() if "python -m pipeline ledger" in ln)
+    real = set(re.search(r"--real-comparisons ([^-]+) --", command)[1].split())
+    expected = {
+        f"reports/comparison/{t}.csv"
+        for t, e in registry.tables().items()
+        if registry.compared(e) and e["chapter"] != "4" and e.get("dataset") != "interviews"
+    }
+    assert real == expected and "reports/comparison/table_5_2.csv" in real
+    default = snakemake(workdir, "-n", "-p", "reports/ledger.csv")
+    assert default.returncode == 0, default.stdout
+    assert "--real-comparisons" not in default.stdout

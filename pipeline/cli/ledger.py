@@ -14,12 +14,16 @@ from pipeline.reproduction.compare import read_reported
 
 def _ledger(args: argparse.Namespace) -> None:
     reported = read_reported(args.reported)
-    frames = [pd.read_csv(p, dtype={"table": str, "printed": str}) for p in args.comparisons]
+    real = set(args.real_comparisons)
+    frames = [
+        pd.read_csv(p, dtype={"table": str, "printed": str}).assign(
+            input="real" if p in real else "simulated"
+        )
+        for p in args.comparisons
+    ]
     rows = ledger.build(reported, pd.concat(frames, ignore_index=True))
     effects = pd.read_csv(args.effects, dtype=str) if args.effects else None
-    judged = claims.verdicts(
-        claims.read_claims(args.claims), reported, rows, effects, args.alpha, args.real_data
-    )
+    judged = claims.verdicts(claims.read_claims(args.claims), reported, rows, effects, args.alpha)
     write_csv(args.csv, rows)
     write_csv(args.claims_csv, judged)
     write_text(args.markdown, ledger.markdown(rows, args.data_label, judged))
@@ -39,9 +43,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--alpha", type=float, required=True, help="significance level (config)")
     p.add_argument(
-        "--real-data",
-        action="store_true",
-        help="every input is real: data rows count as evidence for the claims",
+        "--real-comparisons",
+        nargs="*",
+        default=[],
+        help="the comparison CSVs computed from real inputs (the rest are simulated): "
+        "their data rows can be evidence for the claims",
     )
     p.add_argument("--data-label", required=True, help="data source named in the ledger")
     p.add_argument("--csv", required=True, help="output reports/ledger.csv")

@@ -10,7 +10,8 @@ rule, in order:
 1. **contradicted by the thesis's own numbers**: a check is false, as printed or with the
    thesis's other numbers in place of an inconsistent one;
 2. on real input, **reproduced by the data** / **not reproduced by the data**: every data row
-   of the evidence matches, or one does not;
+   of the evidence matches, or one does not (only when every one of those rows comes from a
+   real input: the ledger's ``input`` column);
 3. **reproduced by the simulation** / **missed by the simulation**: the closed-loop sessions
    reach the thesis's finding (lower, higher, or no difference at the thesis's alpha) or not;
 4. **holds in the thesis's own numbers**: every check is true, and at least one of them can
@@ -20,7 +21,7 @@ rule, in order:
 5. **needs the real data**: nothing above can test it here.
 
 Rows that cannot fail never make a claim hold: ``by-construction``, ``setting`` and ``design``
-rows are not evidence, a data row is evidence only on real input, and a check that merely
+rows are not evidence, a data row is evidence only when its input is real, and a check that merely
 restates a number nothing else tests leaves the claim to the data. Internally inconsistent
 numbers a claim cites are listed beside its verdict.
 """
@@ -286,7 +287,6 @@ def judge(
     ledger: pd.DataFrame,
     effects: pd.DataFrame | None,
     alpha: float,
-    real_data: bool,
     derived: tuple[set, dict] | None = None,
 ) -> dict:
     """One claim's verdict (the module's rule) and what it rests on."""
@@ -301,8 +301,11 @@ def judge(
         )
     data = rows[rows.kind == "data"]
     data_status = ""
-    if real_data and not data.empty:
+    simulated = int((data.input != "real").sum())
+    if not data.empty and not simulated:
         data_status = "match" if data.verdict.eq("match").all() else "differs"
+    elif simulated:
+        reasons.append(f"{simulated} of {len(data)} data rows from simulated inputs")
     simulation, found = "", None
     if claim.simulation is not None and effects is not None:
         found = simulation_finding(
@@ -350,12 +353,11 @@ def verdicts(
     ledger: pd.DataFrame,
     effects: pd.DataFrame | None,
     alpha: float,
-    real_data: bool,
 ) -> pd.DataFrame:
     """The claims table: one row per claim, in the file's order."""
     intervals = printed_intervals(reported)
     derived = derived_alternatives(ledger)
-    rows = [judge(c, intervals, ledger, effects, alpha, real_data, derived) for c in claims]
+    rows = [judge(c, intervals, ledger, effects, alpha, derived) for c in claims]
     return pd.DataFrame(rows)
 
 

@@ -66,6 +66,7 @@ COLUMNS = [
     "reported",
     "tolerance",
     "kind",
+    "input",
     "method",
     "recomputed",
     "low",

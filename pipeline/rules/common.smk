@@ -114,8 +114,14 @@ else:
     MOTION_KIND = "real"
     MOTION_LABEL = " and ".join(f"{e} logs in {d}" for e, d in RAW_MOTION_DIRS.items())
 
-# The claims' data rows are evidence only when every input is real (pipeline/reproduction/claims.py).
-REAL_DATA = HRC_KIND == "real" and INTERVIEWS_KIND == "real" and MOTION_KIND == "real"
+# The comparisons computed from real inputs: the ledger marks their rows' input real, and a
+# claim's data rows are evidence only when all of them are (pipeline/reproduction/claims.py).
+INPUT_KINDS = {"hrc": HRC_KIND, "interviews": INTERVIEWS_KIND, "motion": MOTION_KIND}
+REAL_COMPARISONS = [
+    f"reports/comparison/{t}.csv"
+    for t, e in registry.tables().items()
+    if registry.compared(e) and INPUT_KINDS.get(registry.input_of(e)) == "real"
+]
 
 MOTION_DIRS = {e: f"results/inputs/motion/{e}" for e in MOTION_EXPERIMENTS}
 MOTION_SOURCES = [f"{d}/sources.json" for d in MOTION_DIRS.values()]

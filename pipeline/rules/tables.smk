@@ -73,7 +73,7 @@ rule ledger:
     params:
         label=DATA_LABEL,
         alpha=config["analysis"]["alpha"],
-        real=" --real-data" if REAL_DATA else "",
+        real=" --real-comparisons " + " ".join(REAL_COMPARISONS) if REAL_COMPARISONS else "",
         code=code("ledger"),
     group:
         "exhibits"

@@ -77,9 +77,10 @@ def test_every_shape_builds_its_tables_the_ledger_and_the_claims(
             compare(reported, key, built.values, calibrated_rows(targets, key, (), entry))
             for key in keys
         ]
-    rows = ledger.build(reported, pd.concat(comparisons, ignore_index=True))
+    simulated = pd.concat(comparisons, ignore_index=True).assign(input="simulated")
+    rows = ledger.build(reported, simulated)
     judged = claims.verdicts(
-        claims.read_claims(ROOT / CONFIG["claims"]), reported, rows, None, 0.05, False
+        claims.read_claims(ROOT / CONFIG["claims"]), reported, rows, None, 0.05
     )
     text = ledger.markdown(rows, f"synthetic cohort, {n} per experiment", judged)
     assert len(judged) >= 25 and judged["verdict"].notna().all()

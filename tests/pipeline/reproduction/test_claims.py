@@ -25,9 +25,9 @@ def thesis_ledger(reported: pd.DataFrame) -> pd.DataFrame:
     return ledger.build(reported, pd.DataFrame(columns=COMPARISON_COLUMNS))
 
 
-def judged(reported, effects=None, real_data=False, ledger_rows=None) -> pd.DataFrame:
+def judged(reported, effects=None, ledger_rows=None) -> pd.DataFrame:
     rows = thesis_ledger(reported) if ledger_rows is None else ledger_rows
-    table = claims.verdicts(claims.read_claims(CLAIMS), reported, rows, effects, 0.05, real_data)
+    table = claims.verdicts(claims.read_claims(CLAIMS), reported, rows, effects, 0.05)
     return table.set_index("id")
 
 
@@ -121,7 +121,7 @@ def test_the_simulation_reproduces_or_misses_by_direction_and_significance(repor
 def test_a_check_nothing_else_tests_never_makes_a_claim_hold(reported):
     restating = claims.Claim("c", "4.8", "84.69 %", checks=("4.1|model/test|distance > 80",))
     row = claims.judge(
-        restating, claims.printed_intervals(reported), thesis_ledger(reported), None, 0.05, False
+        restating, claims.printed_intervals(reported), thesis_ledger(reported), None, 0.05
     )
     assert row["thesis_numbers"] == "holds, untested"
     assert row["verdict"] == claims.NEEDS_DATA
@@ -129,30 +129,47 @@ def test_a_check_nothing_else_tests_never_makes_a_claim_hold(reported):
         restating, checks=("4.1|model/test|distance > 4.4|mlp/individual/test|distance",)
     )
     row = claims.judge(
-        compared, claims.printed_intervals(reported), thesis_ledger(reported), None, 0.05, False
+        compared, claims.printed_intervals(reported), thesis_ledger(reported), None, 0.05
     )
     assert row["verdict"] == claims.HOLDS
 
 
-def test_data_rows_count_only_on_real_input(reported):
+def _with_data_rows(reported, inputs: dict[str, str]) -> pd.DataFrame:
+    """The thesis's ledger with a differing data row per Table 4.1 column, from the given
+    input kind."""
     rows = thesis_ledger(reported)
     data = pd.DataFrame(
         [
             {
                 "table": "4.1",
                 "row": "model/test",
-                "column": "distance",
+                "column": column,
                 "kind": "data",
-                "verdict": verdict,
+                "input": kind,
+                "verdict": "differs",
             }
-            for verdict in ("differs",)
+            for column, kind in inputs.items()
         ]
     )
-    with_data = pd.concat([rows, data.reindex(columns=rows.columns)], ignore_index=True)
-    synthetic = judged(reported, ledger_rows=with_data).loc["distance-accuracy"]
-    real = judged(reported, real_data=True, ledger_rows=with_data).loc["distance-accuracy"]
-    assert synthetic.verdict == claims.NEEDS_DATA
-    assert real.verdict == claims.DATA_MISSED
+    return pd.concat([rows, data.reindex(columns=rows.columns)], ignore_index=True)
+
+
+@pytest.mark.parametrize(
+    "inputs, verdict",
+    [
+        ({"distance": "simulated"}, claims.NEEDS_DATA),
+        ({"distance": "real"}, claims.DATA_MISSED),
+        # a claim resting on a real and a simulated row is not judged by the data
+        ({"distance": "real", "distance/sd": "simulated"}, claims.NEEDS_DATA),
+    ],
+)
+def test_data_rows_count_only_when_their_input_is_real(reported, inputs, verdict):
+    claim = judged(reported, ledger_rows=_with_data_rows(reported, inputs)).loc["distance-accuracy"]
+    assert claim.verdict == verdict
+    simulated = sum(kind == "simulated" for kind in inputs.values())
+    assert (f"{simulated} of {len(inputs)} data rows from simulated inputs" in claim.why) == (
+        simulated > 0
+    )
 
 
 @pytest.mark.parametrize(
