@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 from pipeline.errors import InputError
@@ -74,8 +75,14 @@ def main(argv: list[str] | None = None) -> int:
     args = parser(argv[0] if argv else None).parse_args(argv)
     try:
         args.func(args)
+        sys.stdout.flush()  # inside the try: a closed pipe is found here, not at exit
     except InputError as err:
         print(f"error: {err}", file=sys.stderr)
+        return 1
+    except BrokenPipeError:
+        # the reader went away (`python -m pipeline summary | head`): end quietly, as the
+        # Python docs advise, instead of a traceback at exit
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 1
     return 0
 

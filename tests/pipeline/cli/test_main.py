@@ -2,10 +2,14 @@
 
 import argparse
 import importlib
+import os
+import subprocess
+import sys
 
 import pytest
 
 from pipeline.cli.main import COMMANDS, main, parser
+from tests.conftest import ROOT
 
 
 def _commands_of(module: str) -> set[str]:
@@ -30,3 +34,20 @@ def test_a_step_reports_bad_input_as_one_error_line(tmp_path, capsys):
     code = main(["check-config", str(tmp_path / "missing.yaml")])
     assert code == 1
     assert capsys.readouterr().err.startswith("error: ")
+
+
+def test_a_reader_that_goes_away_ends_the_command_without_a_traceback(tmp_path):
+    """`python -m pipeline summary | head`: the pipe's reader closed before the output."""
+    read, write = os.pipe()
+    os.close(read)
+    with os.fdopen(write, "w") as closed_pipe:
+        result = subprocess.run(
+            [sys.executable, "-m", "pipeline", "summary", "--reports", str(tmp_path)],
+            cwd=ROOT,
+            stdout=closed_pipe,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=120,
+        )
+    assert result.returncode == 1
+    assert "Traceback" not in result.stderr and "BrokenPipeError" not in result.stderr
