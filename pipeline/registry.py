@@ -117,13 +117,17 @@ def for_table(section: Mapping, table: str | None) -> dict:
 
 def run_options(exhibit: Mapping, config: Mapping) -> dict:
     """The run's values an entry's builder receives: the config sections it names
-    (`config_section`, with the overrides for the thesis table it reproduces or follows,
-    `conventions_of`) and the seed if it is `seeded`."""
+    (`config_section`: a section's name, or `{section: [keys]}` for some of its keys; with
+    the overrides for the thesis table it reproduces or follows, `conventions_of`) and the
+    seed if it is `seeded`."""
     sections = exhibit.get("config_section", [])
     table = exhibit.get("conventions_of", exhibit.get("reported"))
     options: dict = {}
-    for section in [sections] if isinstance(sections, str) else sections:
-        options |= for_table(config.get(section, {}), table)
+    for section in [sections] if isinstance(sections, str | dict) else sections:
+        named = section if isinstance(section, dict) else {section: None}
+        for name, keys in named.items():
+            values = for_table(config.get(name, {}), table)
+            options |= values if keys is None else {k: values[k] for k in keys if k in values}
     if exhibit.get("seeded"):
         options["seed"] = config["seed"]
     return options

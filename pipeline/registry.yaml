@@ -3,13 +3,14 @@
 # builder: a key of pipeline/exhibits/build.py's BUILDERS (tables) or figures.py's FIGURES;
 # reported: the table key in data/reported/thesis_numbers.csv ("none": nothing printed);
 # caption: the thesis's caption (for figures built from a trial, the figure adds which);
-# dataset: measures (per-participant measures, the default), interviews, characters or car;
+# dataset: measures (per-participant measures, the default), interviews, characters, car or
+# reported (counts the thesis prints);
 # label: how exhibits the thesis does not number are titled; options: builder arguments
 # (precision: the format spec of each printed quantity, keyed as data/reported keys it, by
 # column or by measure then statistic: ".Nf" rounds half up, "d" is whole, others are Python
 # format specs; as the thesis prints it; CSVs keep all digits. Counts print whole);
 # config_section: config sections whose keys are passed to the builder too (conventions
-# users may change); seeded: the builder also gets the run's seed.
+# users may change; {section: [keys]} passes only those keys); seeded: the builder also gets the run's seed.
 # rule: the Snakemake rule that builds an entry when it is not the generic `table` or
 # `figure` rule (Chapter 4's exhibits come from the model fits and the motion logs);
 # reported is then a list of table keys. data: none for an exhibit drawn from no data;
@@ -206,7 +207,8 @@ tables:
     chapter: "5"
     label: "Bayesian estimation of the differences, Experiment 2"
     builder: bayes_estimation
-    config_section: [bayes, bayes_estimation]
+    # the baycomp table's data conventions, not its test's (x, runs)
+    config_section: [{bayes: [normalise, normalise_measures, divisor, rope, lower_is_better]}, bayes_estimation]
     seeded: true
     experiment: exp2
     conventions_of: "5.10"   # the per-table bayes settings it follows (same comparison)

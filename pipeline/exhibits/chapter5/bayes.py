@@ -101,7 +101,6 @@ def bayes_estimation(
     items: list[str],
     alpha: float,
     *,
-    x: str,
     normalise: str,
     rope: Mapping[str, float],
     lower_is_better: list[str],
@@ -113,26 +112,25 @@ def bayes_estimation(
     hdi_prob: float,
     precision: Mapping[str, str],
     normal_likelihood: list[str] = (),
-    runs: int = 1,
     divisor: Mapping[str, float] | None = None,
     normalise_measures: Mapping[str, str] | None = None,
 ) -> BuiltTable:
     """PyMC estimate of the model-minus-other difference per measure, on the same
-    normalised data and ROPE as the baycomp table, with a 95% HDI (beside Tables 5.10-5.11)."""
+    normalised data and ROPE as the baycomp table, with a 95% HDI (beside Tables 5.10-5.11;
+    the baycomp test's own settings, `bayes.x` and `bayes.runs`, have no part in it)."""
     # imported here: PyMC takes seconds to import, and only this table needs it
     from analysis.bayes_estimation import PairedDifferenceModel, SamplerSettings
 
     settings = SamplerSettings(
         draws=draws, tune=tune, chains=chains, target_accept=target_accept, hdi_prob=hdi_prob
     )
-    conditions = HRC_CONDITIONS[experiment]
-    other = next(c for c in conditions if c != "negotiation")
+    model_condition, other = HRC_CONDITIONS[experiment]  # the architecture's side first
     models: dict[str, object] = {}
     rows, records = [], []
     for k, measure in enumerate(progress.bar(iterable=items, desc="PyMC", leave=False)):
         wide = paired_values(measures, experiment, measure)
         model_values, other_values = normalise_pair(
-            wide["negotiation"].to_numpy(),
+            wide[model_condition].to_numpy(),
             wide[other].to_numpy(),
             normalisation_of(measure, normalise, normalise_measures),
             (divisor or {}).get(measure),

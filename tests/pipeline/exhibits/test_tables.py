@@ -364,6 +364,17 @@ def test_bayes_defaults_label_by_the_higher_model_and_leave_conflicts_unscaled(
     assert got[("conflicts", "model_better")] == pytest.approx(raw.p_below)
 
 
+def test_the_estimate_takes_the_baycomp_tables_data_conventions_not_its_tests(root):
+    """`{section: [keys]}` in config_section: the PyMC table gets the bayes section's
+    normalisation and ROPE with Table 5.10's overrides, not baycomp's x and runs."""
+    loaded = config.load(root / "config" / "config.yaml")
+    options = registry.run_options(registry.entry("table_bayes_estimation_exp2"), loaded)
+    assert not {"x", "runs"} & set(options)
+    assert options["divisor"] == {"completion_time": 1000}  # Table 5.10's override
+    assert options["rope"] == loaded["bayes"]["rope"]
+    assert options["draws"] == loaded["bayes_estimation"]["draws"]
+
+
 def test_anova_tables_print_each_column_at_the_registry_precision(data):
     """Appendix A prints F with two decimals and SS, MS and p with six significant digits;
     the values (and so the CSV) keep every digit."""
