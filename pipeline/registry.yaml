@@ -10,7 +10,8 @@
 # column or by measure then statistic: ".Nf" rounds half up, "d" is whole, others are Python
 # format specs; as the thesis prints it; CSVs keep all digits. Counts print whole);
 # config_section: config sections whose keys are passed to the builder too (conventions
-# users may change; {section: [keys]} passes only those keys); seeded: the builder also gets the run's seed.
+# users may change; {section: [keys]} passes only those keys); seeded: the builder also
+# gets the run's seed.
 # rule: the Snakemake rule that builds an entry when it is not the generic `table` or
 # `figure` rule (Chapter 4's exhibits come from the model fits and the motion logs);
 # reported is then a list of table keys. data: none for an exhibit drawn from no data;

@@ -22,38 +22,25 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from pipeline.config import load
 from pipeline.io import write_csv
-from pipeline.synthetic.cohort import simulate_cohort
-from pipeline.synthetic.interviews import simulate_interviews
+from pipeline.synthetic.shapes import SHAPES, shape_cohort
 
 ROOT = Path(__file__).resolve().parent.parent
-# name: (participants per experiment, the car task's 16 participants in, experiments left out)
-SHAPES = {
-    "n6": (6, False, ()),
-    "n12": (12, False, ()),
-    "n20-car": (20, True, ()),
-    "n40": (40, False, ()),
-    "n12-car-no-exp1": (12, True, ("exp1",)),
-    "n12-car-no-exp2": (12, True, ("exp2",)),
-}
 
 
 def write_shape(name: str, config: dict, seed: int) -> Path:
-    """The shape's hrc_characters, questionnaire_items and interviews CSVs and the overlay
-    that names them; returns the overlay's path."""
-    n, car, missing = SHAPES[name]
+    """The shape's characters, questionnaire and interviews CSVs and the overlay that
+    names them; returns the overlay's path."""
     synthetic = config["synthetic"]
     targets = yaml.safe_load((ROOT / synthetic["hrc"]["targets"]).read_text())
-    orders = pd.read_csv(ROOT / targets["car"]["orders"]) if car else None
-    cohort_targets = targets if car else {k: v for k, v in targets.items() if k != "car"}
+    orders = pd.read_csv(ROOT / targets["car"]["orders"])
     correlation = synthetic["hrc"]["within_subject_correlation"]
-    characters, questionnaire = simulate_cohort(cohort_targets, orders, n, correlation, seed)
     agreement = synthetic["interviews"]["agreement"]
-    interviews = simulate_interviews(targets["interviews"], n, agreement, seed)
+    tables = shape_cohort(name, targets, orders, correlation, agreement, seed)
     directory = Path("data/raw/shapes") / name
-    files = {"characters": characters, "questionnaire": questionnaire, "interviews": interviews}
-    for stem, frame in files.items():
-        write_csv(ROOT / directory / f"{stem}.csv", frame[~frame["experiment"].isin(missing)])
+    for stem, frame in tables.items():
+        write_csv(ROOT / directory / f"{stem}.csv", frame)
     overlay = ROOT / directory / "config.yaml"
     hrc = {"characters": f"{directory}/characters.csv"}
     hrc["questionnaire"] = f"{directory}/questionnaire.csv"
@@ -65,7 +52,8 @@ def write_shape(name: str, config: dict, seed: int) -> Path:
 
 def run_shape(name: str, configfile: str, cores: int, snakemake: str) -> tuple[float, str]:
     """Run the pipeline to the report on the shape; the seconds it took and the summary."""
-    overlay = write_shape(name, _config(configfile), seed=7)
+    config = load(ROOT / "config" / "config.yaml", ROOT / configfile)
+    overlay = write_shape(name, config, seed=7)
     command = [
         "scripts/run-pipeline",
         "reports/report.html",  # before the options that take several values
@@ -87,16 +75,6 @@ def run_shape(name: str, configfile: str, cores: int, snakemake: str) -> tuple[f
         [*python, "summary"], cwd=ROOT, check=True, capture_output=True, text=True
     ).stdout
     return seconds, summary
-
-
-def _config(configfile: str) -> dict:
-    """config/config.yaml with the overlay's top-level sections laid over it (the
-    synthetic section the shapes read has no deeper overrides in config/test.yaml)."""
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-    overlay = yaml.safe_load((ROOT / configfile).read_text()) or {}
-    for section, value in overlay.get("synthetic", {}).items():
-        config["synthetic"][section] = {**config["synthetic"][section], **value}
-    return config
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -17,20 +17,10 @@ from pipeline.exhibits.table import not_available
 from pipeline.measures.hrc import car_trials, participant_measures
 from pipeline.reproduction import claims, ledger
 from pipeline.reproduction.compare import calibrated_rows, compare, read_reported
-from pipeline.synthetic.cohort import simulate_cohort
-from pipeline.synthetic.interviews import simulate_interviews
+from pipeline.synthetic.shapes import SHAPES, shape_cohort
 from tests.conftest import ROOT
 
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
-# (participants per experiment, the car task's 16 participants in, HRC experiments left out)
-SHAPES = [
-    (6, False, ()),
-    (12, False, ()),
-    (20, True, ()),
-    (40, False, ()),
-    (12, True, ("exp1",)),
-    (12, True, ("exp2",)),
-]
 
 
 @pytest.fixture(scope="module")
@@ -38,27 +28,25 @@ def reported():
     return read_reported(ROOT / "data" / "reported" / "thesis_numbers.csv")
 
 
-def _dataset(targets: dict, n: int, car: bool, missing: tuple[str, ...]) -> dict:
-    cohort_targets = targets if car else {k: v for k, v in targets.items() if k != "car"}
-    orders = pd.read_csv(ROOT / targets["car"]["orders"]) if car else None
-    characters, questionnaire = simulate_cohort(cohort_targets, orders, n, 0.5, seed=7)
-    interviews = simulate_interviews(targets["interviews"], n, 0.7, seed=7)
-    characters, questionnaire, interviews = (
-        f[~f["experiment"].isin(missing)] for f in (characters, questionnaire, interviews)
+def _dataset(targets: dict, name: str) -> dict:
+    orders = pd.read_csv(ROOT / targets["car"]["orders"])
+    hrc, interviews = CONFIG["synthetic"]["hrc"], CONFIG["synthetic"]["interviews"]
+    cohort = shape_cohort(
+        name, targets, orders, hrc["within_subject_correlation"], interviews["agreement"], 7
     )
+    characters, questionnaire = cohort["characters"], cohort["questionnaire"]
     return {
         "measures": participant_measures(characters, questionnaire),
-        "interviews": interviews,
+        "interviews": cohort["interviews"],
         "characters": characters,
         "car": car_trials(characters, questionnaire),
     }
 
 
-@pytest.mark.parametrize(("n", "car", "missing"), SHAPES)
-def test_every_shape_builds_its_tables_the_ledger_and_the_claims(
-    n, car, missing, targets, reported
-):
-    data = _dataset(targets, n, car, missing)
+@pytest.mark.parametrize("name", SHAPES)
+def test_every_shape_builds_its_tables_the_ledger_and_the_claims(name, targets, reported):
+    n, car, missing = SHAPES[name]
+    data = _dataset(targets, name)
     absent = set(missing) | (set() if car else {"car"})
     comparisons = []
     for table_id, entry in registry.generic_tables().items():
