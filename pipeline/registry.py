@@ -55,13 +55,31 @@ def of_rule(rule: str) -> dict[str, dict]:
     return {k: e for k, e in (tables() | figures()).items() if e.get("rule") == rule}
 
 
-def precision_by_id(rule: str) -> dict[str, dict]:
-    """The printed precision (options.precision) of each table a named rule builds."""
+def precision_of(rule: str) -> dict[str, dict]:
+    """The printed precision (options.precision) of each table a named rule builds, by the
+    builder its entry names."""
     return {
-        k: e.get("options", {}).get("precision", {})
-        for k, e in tables().items()
-        if e.get("rule") == rule
+        e["builder"]: e.get("options", {}).get("precision", {})
+        for e in of_rule(rule).values()
+        if e["id"] in tables()
     }
+
+
+def by_id(rule: str, built: Mapping[str, object]) -> dict[str, object]:
+    """What a rule's step built, keyed by builder name, re-keyed by the registry ids of the
+    entries the rule builds (each entry's `builder` names its artefact), so that an exhibit's
+    id is written once, here in registry.yaml. An entry that names no artefact, or an
+    artefact that no entry names, is an error naming both."""
+    entries = of_rule(rule)
+    named = {exhibit_id: e.get("builder") for exhibit_id, e in entries.items()}
+    missing = sorted(i for i, b in named.items() if b not in built)
+    unnamed = sorted(set(built) - set(named.values()))
+    if missing or unnamed:
+        raise KeyError(
+            f"pipeline/registry.yaml, rule {rule!r}: entries {missing} name no builder of its"
+            f" step (it builds {sorted(built)}); builders {unnamed} are named by no entry"
+        )
+    return {exhibit_id: built[builder] for exhibit_id, builder in named.items()}
 
 
 def compared(entry: Mapping) -> bool:

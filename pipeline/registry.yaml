@@ -14,24 +14,29 @@
 # gets the run's seed.
 # rule: the Snakemake rule that builds an entry when it is not the generic `table` or
 # `figure` rule (Chapter 4's exhibits come from the model fits and the motion logs);
-# reported is then a list of table keys. data: none for an exhibit drawn from no data;
+# builder is then the name of the artefact that rule's step builds for the entry (the
+# step knows its builders, not the ids: pipeline/registry.py's by_id), and reported is a
+# list of table keys. data: none for an exhibit drawn from no data;
 # formats: the figure's files (png and pdf unless given).
 tables:
   - id: table_motion_cohort
     chapter: "4"
     rule: motion_summary
+    builder: cohort
     label: "Motion cohort"
     reported: "none"
     caption: "Motion cohort of the human-human experiments (Sections 4.1-4.4), measured from the logs: per experiment and condition."
   - id: table_motion_demographics
     chapter: "4"
     rule: motion_summary
+    builder: demographics
     label: "Motion participants"
     reported: "none"
     caption: "Participants of the human-human experiments beside Section 4.4's summary."
   - id: table_4_1
     chapter: "4"
     rule: chapter4_tables
+    builder: policy_accuracy
     reported: ["4.1", "text_4.11"]
     caption: "Performance of the policy models for the individual experiment: accuracy per participant, mean and SD (0-100%), beside two baselines on the same participants."
     # Tables 4.1, 4.3, 4.4 print accuracy as 89.52% and its SD as 3.72
@@ -39,12 +44,14 @@ tables:
   - id: table_4_2
     chapter: "4"
     rule: chapter4_tables
+    builder: parameters
     reported: ["4.2"]
     caption: "DNF parameters of the fitted models: the individual models and the negotiation layer per dyadic condition (widths in field cells, tau in steps)."
     options: {precision: {parameter: .3f}}  # the thesis's body is not legible: three decimals
   - id: table_4_3
     chapter: "4"
     rule: chapter4_tables
+    builder: layer_accuracy
     reported: ["4.3", "text_4.11"]
     caption: "Performance of the system with and without the negotiation layer in the conditions of the dyadic experiment: mean of the dyads' accuracy, SD over the participants; the conflicts each predicts per trial beside the logs' own."
     # the accuracies as Table 4.1's; conflicts per trial are this project's rows: two decimals
@@ -52,6 +59,7 @@ tables:
   - id: table_4_1_reference
     chapter: "4"
     rule: reference_tables
+    builder: policy_accuracy
     label: "Table 4.1, reference fits"
     reported: "none"
     caption: "Table 4.1 from the reference fits the project ships (a thorough budget, three seeds): accuracy per participant, mean and SD (0-100%), beside two baselines on the same participants."
@@ -59,6 +67,7 @@ tables:
   - id: table_4_2_reference
     chapter: "4"
     rule: reference_tables
+    builder: parameters
     label: "Table 4.2, reference fits"
     reported: "none"
     caption: "Table 4.2 from the reference fits the project ships: the DNF parameters of the individual models and the negotiation layers (widths in field cells, tau in steps)."
@@ -66,6 +75,7 @@ tables:
   - id: table_4_3_reference
     chapter: "4"
     rule: reference_tables
+    builder: layer_accuracy
     label: "Table 4.3, reference fits"
     reported: "none"
     caption: "Table 4.3 from the reference fits the project ships: the system with and without the negotiation layer in the conditions of the dyadic experiment, and the conflicts each predicts."
@@ -73,18 +83,21 @@ tables:
   - id: table_4_4
     chapter: "4"
     rule: ann_tables
+    builder: network_accuracy
     reported: ["4.4"]
     caption: "The performance of the MLP and the recurrent (LSTM) network per experiment, set and condition: accuracy (0-100%) and its standard deviation over the seeded runs."
     options: {precision: *accuracy_precision}
   - id: table_4_5
     chapter: "4"
     rule: ann_tables
+    builder: model_comparison
     reported: ["4.5"]
     caption: "Comparing performance of DNF, MLP and RNN in the conditions of the individual and dyadic experiments, beside the nearest-block baseline; bold marks the highest model in each row, not statistical significance (0-100%)."
     options: {precision: *accuracy_precision}
   - id: table_4_9_correlations
     chapter: "4"
     rule: chapter4_tables
+    builder: demographic_correlations
     reported: ["4.9"]
     label: "Section 4.9 correlations"
     caption: "Correlation of dyad accuracy (with the negotiation layer) with the dyad's demographic differences (Section 4.9)."
@@ -92,12 +105,14 @@ tables:
   - id: table_recovery
     chapter: "4"
     rule: recovery_exhibits
+    builder: convergence
     label: "Parameter recovery: convergence"
     reported: "none"
     caption: "Recovery of the Distance policy from people who decide with a selective DNF of known parameters: per generating set, the training error of the generating and the fitted parameters (a fit above the generating set's own has not converged), and the test accuracy of both models beside the nearest-block baseline."
   - id: table_recovery_parameters
     chapter: "4"
     rule: recovery_exhibits
+    builder: identifiability
     label: "Parameter recovery: identifiability"
     reported: "none"
     caption: "Which of the Distance policy's parameters the data pin down, read from the converged recovery fits only: mean recovery error, the depth of each parameter's error profile, and the verdict."
@@ -221,24 +236,28 @@ tables:
   - id: table_closed_loop_effects
     chapter: "5"
     rule: closed_loop_exhibits
+    builder: effects
     label: "Closed-loop sessions: effects"
     reported: "none"
     caption: "Effects of the closed-loop sessions (the fitted architecture as the robot) per experiment and objective measure, beside the thesis's: means, the difference with its 95% CI, Cohen's d and d_z, paired t and the thesis's ANOVA, and the finding at alpha of each side (the thesis's from its Appendix A p) and whether they agree."
   - id: table_closed_loop_decisions
     chapter: "5"
     rule: closed_loop_exhibits
+    builder: decisions
     label: "Closed-loop sessions: where the robot's time goes"
     reported: "none"
     caption: "Per experiment and condition: the share of steps the robot stands at the ready pose, how often the model names a block there, how often its field holds several peaks, and the blocks and conflicts per character."
   - id: table_closed_loop_power
     chapter: "5"
     rule: closed_loop_power
+    builder: target_power
     label: "Power for target effects"
     reported: "none"
     caption: "Power of the Chapter 5 tests (the thesis's ANOVA and the paired t) to detect the thesis's differences, a smallest effect of interest and any effect the config gives, at each n, on the closed-loop sessions' spread and on the HRC input's: Monte Carlo, with statsmodels' analytic power in brackets."
   - id: table_rope_sensitivity
     chapter: "5"
     rule: rope_sensitivity
+    builder: rope_table
     label: "ROPE sensitivity"
     reported: "none"
     caption: "How the Bayesian 'similar' verdict of model vs wizard depends on the ROPE: the probability of a negligible difference at the configured ROPE, and the ROPE from which similarity is automatic, on the closed-loop sessions' spread and on the HRC input's."
@@ -585,53 +604,64 @@ figures:
   - id: fig_3_4
     chapter: "4"
     rule: chapter4_figures
+    builder: kernel_shapes
     data: none
     caption: "Examples of interaction kernels (Eq 4.2): working memory (green), detection (blue), selection (red); response to one active cell."
   - id: fig_4_3
     chapter: "4"
     rule: chapter4_figures
+    builder: first_approach
     caption: "Distance model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_4
     chapter: "4"
     rule: chapter4_figures
+    builder: second_approach
     caption: "Distance model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_5
     chapter: "4"
     rule: chapter4_figures
+    builder: conflict_moment
     caption: "Own-field activation of participant 1 (left) and participant 2 (right) with the negotiation layer, at a moment both approach the same block; outlined in white: the block the layer predicts for each; in gold: where each field is above threshold."
   - id: fig_4_3_reference
     chapter: "4"
     rule: reference_figures
+    builder: first_approach
     label: "Figure 4.3, reference fits"
     caption: "Figure 4.3 from the reference Distance fit the project ships (replicate 1): the model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_4_reference
     chapter: "4"
     rule: reference_figures
+    builder: second_approach
     label: "Figure 4.4, reference fits"
     caption: "Figure 4.4 from the reference Distance fit the project ships (replicate 1): the model's activation over the table top; outlined in white: the predicted block (the one block above threshold); in gold: where the field is above threshold."
   - id: fig_4_5_reference
     chapter: "4"
     rule: reference_figures
+    builder: conflict_moment
     label: "Figure 4.5, reference fits"
     caption: "Figure 4.5 from the reference Distance layer the project ships (replicate 1): own-field activation of participant 1 (left) and participant 2 (right) at a moment both approach the same block; outlined in white: the block the layer predicts for each; in gold: where each field is above threshold."
   - id: fig_conflicts
     chapter: "4"
     rule: chapter4_tables
+    builder: conflicts
     label: "Conflicts on the dyadic replays"
     caption: "Conflicts the models predict per trial on the test dyads, per dyadic condition (Section 4.5.4: the layer exists to prevent them): without the layer, the layer's fields with the coupling off, with the layer (mean over seeds, whiskers their range), beside the conflicts in the logs."
   - id: fig_conflicts_reference
     chapter: "4"
     rule: reference_tables
+    builder: conflicts
     label: "Conflicts on the dyadic replays, reference fits"
     caption: "Conflicts the reference fits predict per trial on the test dyads, per dyadic condition: without the layer, the layer's fields with the coupling off, with the layer (mean over seeds, whiskers their range), beside the conflicts in the logs."
   - id: fig_recovery
     chapter: "4"
     rule: recovery_exhibits
+    builder: recovered_parameters
     label: "Parameter recovery"
     caption: "Recovered against true parameters (each scaled to its search box), one point per generating set (hollow: a fit that did not converge), and each set's test accuracy: the generating model (the ceiling) beside the fitted one, with the nearest-block baseline."
   - id: anim_trial_distance
     chapter: "4"
     rule: chapter4_figures
+    builder: trial_animation
     label: "Animation: one trial of the Distance model"
     formats: [gif]
     caption: "The Distance model's field over one test trial, one frame per sample."
@@ -675,16 +705,19 @@ figures:
   - id: fig_rope_sensitivity
     chapter: "5"
     rule: rope_sensitivity
+    builder: rope_curves
     label: "ROPE sensitivity"
     caption: "P(difference is negligible) of model vs wizard as the ROPE widens, per objective measure, on the closed-loop sessions' spread (left) and the HRC input's (right); dots: the configured ROPE; dashed: 0.95."
   - id: fig_session
     chapter: "5"
     rule: closed_loop_exhibits
+    builder: session_snapshot
     label: "Closed-loop session"
     caption: "One closed-loop session from above: the robot's own negotiation field and its simulation of the person, the blocks (the robot's target outlined), the person's hand and the robot's gripper."
   - id: anim_session
     chapter: "5"
     rule: closed_loop_exhibits
+    builder: session_animation
     label: "Animation: a closed-loop session"
     formats: [gif]
     caption: "The robot's two negotiation fields over one character of a closed-loop session, one frame per step of the architecture."

@@ -8,7 +8,8 @@ from pathlib import Path
 
 from pipeline import registry
 from pipeline.chapter4.result import read_fits
-from pipeline.cli.chapter4_outputs import layers, write_compared
+from pipeline.cli.chapter4_outputs import layers
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.networks import ann_tables
 from pipeline.reproduction.compare import read_reported
 
@@ -17,9 +18,9 @@ def _ann_tables(args: argparse.Namespace) -> None:
     runs = [json.loads(Path(p).read_text()) for p in args.runs]
     search = json.loads(Path(args.search).read_text())
     reported = read_reported(args.reported)
-    precision = registry.precision_by_id("ann_tables")
+    precision = registry.precision_of("ann_tables")
     tables = ann_tables(runs, search, read_fits(args.fits), layers(args), reported, precision)
-    write_compared(tables, reported, args)
+    write_rule_exhibits("ann_tables", tables, args, reported=reported)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

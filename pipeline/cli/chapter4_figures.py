@@ -11,33 +11,30 @@ from pipeline.chapter4.result import FitResult
 from pipeline.chapter4.run import Chapter4Settings, prepare
 from pipeline.cli.arguments import json_value
 from pipeline.cli.chapter4_outputs import fit_inputs
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.figures import kernel_shapes, model_figures
-from pipeline.exhibits.figure_files import save_figure
 
 
 def _figures(args: argparse.Namespace) -> None:
-    """From the shipped reference fits (--shipped) the figures are named *_reference and
-    their captions say where the fits come from."""
+    """From the shipped reference fits (--shipped) the figures are the reference_figures
+    rule's, with no animation, and their captions say where the fits come from."""
     settings = Chapter4Settings(seed=args.seed, **args.settings)
-    out = Path(args.figures_dir)
-    suffix, note = "", ""
-    if args.shipped:
-        suffix = "_reference"
-        note = " " + provenance_note(read_shipped(Path(args.shipped))[0], fit_inputs(args))
-    else:
-        save_figure(kernel_shapes(), "fig_3_4", None, out / "fig_3_4")
     individual = prepare(settings, Path(args.individual_fit_input), "distance", False, False)
     dyadic = prepare(settings, Path(args.dyadic_fit_input), "distance", False, True)
-    figures = model_figures(
+    built = model_figures(
         individual,
         FitResult.read(args.distance_fit),
         dyadic,
         FitResult.read(args.negotiation_fit),
-        None if args.shipped else out / "anim_trial_distance.gif",
     )
-    for figure_id, (fig, detail) in figures.items():
-        figure_id += suffix
-        save_figure(fig, figure_id, args.data_label, out / figure_id, detail + note)
+    if args.shipped:
+        note = " " + provenance_note(read_shipped(Path(args.shipped))[0], fit_inputs(args))
+        del built["trial_animation"]
+        built = {name: (fig, detail + note) for name, (fig, detail) in built.items()}
+        write_rule_exhibits("reference_figures", built, args)
+    else:
+        built["kernel_shapes"] = kernel_shapes()
+        write_rule_exhibits("chapter4_figures", built, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -56,6 +53,6 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--shipped",
         help="data/chapter4/reference_fits, when the two fits are shipped reference fits: "
-        "writes Figs 4.3-4.5 alone, as fig_4_3_reference etc.",
+        "writes the reference_figures rule's Figs 4.3-4.5 alone",
     )
     p.set_defaults(func=_figures)

@@ -4,31 +4,26 @@ conflicts figure."""
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 import pandas as pd
 
 from pipeline import registry
 from pipeline.chapter4.result import read_fits
-from pipeline.cli.chapter4_outputs import layers, write_compared
+from pipeline.cli.chapter4_outputs import layers
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.figures import conflicts_figure
 from pipeline.exhibits.chapter4.tables import LAYER_LABELS, chapter4_tables
-from pipeline.exhibits.figure_files import save_figure
 from pipeline.reproduction.compare import read_reported
 
 
 def _tables(args: argparse.Namespace) -> None:
     participants = pd.read_parquet(args.participants)
     reported = read_reported(args.reported)
-    precision = registry.precision_by_id("chapter4_tables")
+    precision = registry.precision_of("chapter4_tables")
     fitted_layers = layers(args)
-    write_compared(
-        chapter4_tables(read_fits(args.fits), fitted_layers, participants, reported, precision),
-        reported,
-        args,
-    )
-    figure = conflicts_figure(fitted_layers, LAYER_LABELS)
-    save_figure(figure, "fig_conflicts", args.data_label, Path(args.figures_dir) / "fig_conflicts")
+    built = chapter4_tables(read_fits(args.fits), fitted_layers, participants, reported, precision)
+    built["conflicts"] = conflicts_figure(fitted_layers, LAYER_LABELS)
+    write_rule_exhibits("chapter4_tables", built, args, reported=reported)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
@@ -42,5 +37,5 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--data-label", required=True, help="data source named in the captions")
     p.add_argument("--tables-dir", required=True)
     p.add_argument("--comparisons-dir", required=True, help="per-table comparison CSVs")
-    p.add_argument("--figures-dir", required=True, help="output directory of fig_conflicts")
+    p.add_argument("--figures-dir", required=True, help="output directory of the conflicts figure")
     p.set_defaults(func=_tables)

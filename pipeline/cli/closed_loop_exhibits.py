@@ -10,10 +10,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.figures import animate_session, busiest_moment, session_snapshot
 from pipeline.exhibits.closed_loop.tables import decisions_table, effects_table
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.render import write_table
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported
 
@@ -22,22 +21,20 @@ def _exhibits(args: argparse.Namespace) -> None:
     characters = pd.read_csv(args.sessions, dtype={"character": str})
     measures = objective_measures(characters)
     reported = read_reported(args.reported)
-    tables, figures = Path(args.tables_dir), Path(args.figures_dir)
-    label = args.data_label
     pace = json.loads(Path(args.pace).read_text())
-    effects = effects_table(measures, reported, args.alpha, pace)
-    write_table("table_closed_loop_effects", effects, label, tables / "table_closed_loop_effects")
-    decisions = decisions_table(pd.read_parquet(args.samples), characters)
-    out = tables / "table_closed_loop_decisions"
-    write_table("table_closed_loop_decisions", decisions, label, out)
     frames = pickle.loads(Path(args.frames).read_bytes())
     k = busiest_moment(frames)
     detail = (
         f"Participant {frames['participant']}, character {frames['character']} "
         f"({frames['condition']}), t = {frames['t'][k]:.1f} s."
     )
-    save_figure(session_snapshot(frames, k), "fig_session", label, figures / "fig_session", detail)
-    animate_session(frames, figures / "anim_session.gif")
+    built = {
+        "effects": effects_table(measures, reported, args.alpha, pace),
+        "decisions": decisions_table(pd.read_parquet(args.samples), characters),
+        "session_snapshot": (session_snapshot(frames, k), detail),
+        "session_animation": lambda path: animate_session(frames, path),
+    }
+    write_rule_exhibits("closed_loop_exhibits", built, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

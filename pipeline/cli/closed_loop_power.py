@@ -4,13 +4,12 @@ HRC input's."""
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 import pandas as pd
 
 from pipeline.cli.arguments import json_value
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.power import target_power_table
-from pipeline.exhibits.render import write_table
 from pipeline.measures.hrc import objective_measures
 from pipeline.reproduction.compare import read_reported
 from pipeline.seeds import stream
@@ -32,8 +31,7 @@ def _power(args: argparse.Namespace) -> None:
         power.get("differences") or {},
         stream(args.seed, "closed_loop_power"),
     )
-    out = Path(args.tables_dir) / "table_closed_loop_power"
-    write_table("table_closed_loop_power", table, args.data_label, out)
+    write_rule_exhibits("closed_loop_power", {"target_power": table}, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

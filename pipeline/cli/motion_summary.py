@@ -4,21 +4,17 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from pipeline.cli.motion_logs import add_experiment_logs, both_experiments
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.motion import cohort_summary, demographics_summary
-from pipeline.exhibits.render import write_table
 
 
 def _summary(args: argparse.Namespace) -> None:
     logs = both_experiments(args)
     participants = {e: t["participants"] for e, t in logs.items()}
-    for table_id, built in (
-        ("table_motion_cohort", cohort_summary(logs)),
-        ("table_motion_demographics", demographics_summary(participants)),
-    ):
-        write_table(table_id, built, args.data_label, Path(args.tables_dir) / table_id)
+    built = {"cohort": cohort_summary(logs), "demographics": demographics_summary(participants)}
+    write_rule_exhibits("motion_summary", built, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

@@ -1,5 +1,5 @@
-"""The step that renders the parameter recovery's exhibits from the sets' records (Tables
-table_recovery, table_recovery_parameters and fig_recovery)."""
+"""The step that renders the parameter recovery's exhibits from the sets' records: its
+convergence and identifiability tables and its figure."""
 
 from __future__ import annotations
 
@@ -7,26 +7,20 @@ import argparse
 import json
 from pathlib import Path
 
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.recovery import parameter_table, recovery_figure, recovery_table
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.render import write_table
 
 
 def _exhibits(args: argparse.Namespace) -> None:
     records = [json.loads(Path(p).read_text()) for p in args.records]
     records.sort(key=lambda r: r["set"])
     label = f"{args.data_label} (people deciding with known DNF parameters)"
-    tables = Path(args.tables_dir)
-    write_table("table_recovery", recovery_table(records), label, tables / "table_recovery")
-    write_table(
-        "table_recovery_parameters",
-        parameter_table(records),
-        label,
-        tables / "table_recovery_parameters",
-    )
-    save_figure(
-        recovery_figure(records), "fig_recovery", label, Path(args.figures_dir) / "fig_recovery"
-    )
+    built = {
+        "convergence": recovery_table(records),
+        "identifiability": parameter_table(records),
+        "recovered_parameters": recovery_figure(records),
+    }
+    write_rule_exhibits("recovery_exhibits", built, args, label=label)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

@@ -10,10 +10,9 @@ from pathlib import Path
 from pipeline import registry
 from pipeline.chapter4.reference import provenance_note, read_shipped
 from pipeline.cli.chapter4_outputs import fit_inputs
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.chapter4.figures import conflicts_figure
 from pipeline.exhibits.chapter4.tables import LAYER_LABELS, table_4_1, table_4_2, table_4_3
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.render import write_table
 from pipeline.reproduction.compare import read_reported
 
 
@@ -22,21 +21,16 @@ def _reference_tables(args: argparse.Namespace) -> None:
     fits = {k: v for k, v in shipped.items() if not k.startswith("negotiation_")}
     layers = {k.removeprefix("negotiation_"): v for k, v in shipped.items() if k not in fits}
     reported = read_reported(args.reported)
-    precision = registry.precision_by_id("reference_tables")
+    precision = registry.precision_of("reference_tables")
     note = provenance_note(provenance, fit_inputs(args))
-    built = {
-        "table_4_1_reference": table_4_1(fits, reported, precision["table_4_1_reference"]),
-        "table_4_2_reference": table_4_2(fits, layers, precision["table_4_2_reference"]),
-        "table_4_3_reference": table_4_3(layers, reported, precision["table_4_3_reference"]),
+    tables = {
+        "policy_accuracy": table_4_1(fits, reported, precision["policy_accuracy"]),
+        "parameters": table_4_2(fits, layers, precision["parameters"]),
+        "layer_accuracy": table_4_3(layers, reported, precision["layer_accuracy"]),
     }
-    for table_id, table in built.items():
-        table = dataclasses.replace(table, notes=(note, *table.notes))
-        write_table(table_id, table, args.data_label, Path(args.tables_dir) / table_id)
-    figure = conflicts_figure(layers, LAYER_LABELS)
-    save_figure(
-        figure, "fig_conflicts_reference", args.data_label,
-        Path(args.figures_dir) / "fig_conflicts_reference", note,
-    )  # fmt: skip
+    built = {k: dataclasses.replace(t, notes=(note, *t.notes)) for k, t in tables.items()}
+    built["conflicts"] = (conflicts_figure(layers, LAYER_LABELS), note)
+    write_rule_exhibits("reference_tables", built, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

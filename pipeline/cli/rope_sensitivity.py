@@ -4,15 +4,13 @@ input's."""
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from pipeline.cli.arguments import json_value
+from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.rope_sensitivity import rope_curves, rope_figure, rope_table
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.render import write_table
 from pipeline.measures.hrc import objective_measures
 
 WIDTHS = np.round(np.linspace(0.005, 0.5, 100), 4)
@@ -24,11 +22,11 @@ def _rope_sensitivity(args: argparse.Namespace) -> None:
         "HRC input": pd.read_csv(args.measures),
     }
     curves = {name: rope_curves(m, WIDTHS, args.bayes) for name, m in spreads.items()}
-    label = args.data_label
-    write_table("table_rope_sensitivity", rope_table(curves, WIDTHS, args.bayes), label,
-                Path(args.tables_dir) / "table_rope_sensitivity")  # fmt: skip
-    save_figure(rope_figure(curves, WIDTHS, args.bayes), "fig_rope_sensitivity", label,
-                Path(args.figures_dir) / "fig_rope_sensitivity")  # fmt: skip
+    built = {
+        "rope_table": rope_table(curves, WIDTHS, args.bayes),
+        "rope_curves": rope_figure(curves, WIDTHS, args.bayes),
+    }
+    write_rule_exhibits("rope_sensitivity", built, args)
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:

@@ -107,5 +107,5 @@ rule motion_figure:
     log:
         "logs/motion_figure_{condition}.log",
     shell:
-        "python -m pipeline motion-figure {params.dirs} --condition {wildcards.condition}"
+        "python -m pipeline motion-figure {params.dirs} --figure-id fig_motion_{wildcards.condition}"
         " --data-label {params.label:q} --figures-dir reports/figures 3>&2 2> {log} || (cat {log} >&2; exit 1)"

@@ -8,6 +8,7 @@ ellipse at the participant's side of the table) and the block the model predicts
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import matplotlib
@@ -187,11 +188,10 @@ def model_figures(
     distance: FitResult,
     dyadic: FitJob,
     negotiation: FitResult,
-    gif_path: Path | None,
-) -> dict[str, tuple[plt.Figure, str]]:
-    """Figs 4.3-4.5 from held-out trials, each with the words that say which trial and
-    moment it shows (the registry caption goes before them), and the trial animation
-    written to gif_path (none without one)."""
+) -> dict[str, tuple[plt.Figure, str] | Callable[[Path], None]]:
+    """Figs 4.3-4.5 from held-out trials by builder name, each with the words that say which
+    trial and moment it shows (the registry caption goes before them), and the trial
+    animation as a function that writes it to a path."""
     substeps = individual.settings.substeps
     params = distance.parameter_arrays()
     predictions = replay(params, individual.scenes, substeps)[0]
@@ -210,13 +210,14 @@ def model_figures(
             f"{where}, {text}.",
         )
         for figure_id, sample, text in (
-            ("fig_4_3", first, "approaching the first block"),
-            ("fig_4_4", second, "approaching the second block after placing the first"),
+            ("first_approach", first, "approaching the first block"),
+            ("second_approach", second, "approaching the second block after placing the first"),
         )
     }
-    if gif_path is not None:
-        animate_trial(params, individual.scenes, row, predictions, gif_path, substeps)
-    out["fig_4_5"] = _figure_4_5(dyadic, negotiation)
+    out["conflict_moment"] = _figure_4_5(dyadic, negotiation)
+    out["trial_animation"] = lambda path: animate_trial(
+        params, individual.scenes, row, predictions, path, substeps
+    )
     return out
 
 

@@ -165,8 +165,8 @@ def ann_tables(
     reported: pd.DataFrame,
     precision: Mapping[str, Mapping[str, str]],
 ) -> dict[str, BuiltTable]:
-    """Tables 4.4 and 4.5 by registry id, each at its printed precision (by id)."""
+    """Tables 4.4 and 4.5 by builder name, each at its printed precision (by builder)."""
     return {
-        "table_4_4": table_4_4(runs, search, reported, precision["table_4_4"]),
-        "table_4_5": table_4_5(runs, search, fits, layers, precision["table_4_5"]),
+        "network_accuracy": table_4_4(runs, search, reported, precision["network_accuracy"]),
+        "model_comparison": table_4_5(runs, search, fits, layers, precision["model_comparison"]),
     }

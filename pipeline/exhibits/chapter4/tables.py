@@ -482,13 +482,13 @@ def chapter4_tables(
     reported: pd.DataFrame,
     precision: Mapping[str, Mapping[str, str]],
 ) -> dict[str, BuiltTable]:
-    """Every Chapter 4 table by registry id, from the individual fits and the layers;
-    `precision` holds each table's printed precision by id (the registry's)."""
+    """Every Chapter 4 table by builder name, from the individual fits and the layers;
+    `precision` holds each table's printed precision by builder (the registry's)."""
     return {
-        "table_4_1": table_4_1(fits, reported, precision["table_4_1"]),
-        "table_4_2": table_4_2(fits, layers, precision["table_4_2"]),
-        "table_4_3": table_4_3(layers, reported, precision["table_4_3"]),
-        "table_4_9_correlations": demographics_correlations(
-            layers, participants, reported, precision["table_4_9_correlations"]
+        "policy_accuracy": table_4_1(fits, reported, precision["policy_accuracy"]),
+        "parameters": table_4_2(fits, layers, precision["parameters"]),
+        "layer_accuracy": table_4_3(layers, reported, precision["layer_accuracy"]),
+        "demographic_correlations": demographics_correlations(
+            layers, participants, reported, precision["demographic_correlations"]
         ),
     }

@@ -208,7 +208,9 @@ def test_table_4_4_is_the_mean_and_sd_over_runs_keyed_like_the_printed_numbers(r
                 }
             )
     search = {"search": {"iterations": 1, "folds": 2}, "best": THESIS_MLP}
-    built = table_4_4(runs, search, reported, registry.precision_by_id("ann_tables")["table_4_4"])
+    built = table_4_4(
+        runs, search, reported, registry.precision_of("ann_tables")["network_accuracy"]
+    )
     compared = compare(reported, "4.4", built.values)
     assert len(compared) == 48 and (compared["verdict"] != "not-recomputed").all()
     cell = built.values.set_index(["row", "column"])["value"]

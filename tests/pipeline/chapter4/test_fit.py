@@ -199,7 +199,7 @@ def test_table_4_1_sits_beside_the_printed_numbers_in_the_ledger(root):
         "colour_distance": [_fit({"train": (86.7, 2.94), "test": (86.26, 3.08)})],
     }
     fits["distance"][0].uninstructed = {"mean": 87.78, "sd": 2.0, "n": 9}
-    built = table_4_1(fits, reported, registry.precision_by_id("chapter4_tables")["table_4_1"])
+    built = table_4_1(fits, reported, registry.precision_of("chapter4_tables")["policy_accuracy"])
     assert built.display.iloc[0]["Distance"] == "89.52%"  # the printed row, from the CSV
     verdicts = compare(reported, "4.1", built.values).set_index(["row", "column"])["verdict"]
     assert verdicts[("model/test", "distance")] == "differs"  # 80 is not 84.69
@@ -250,7 +250,7 @@ def test_table_4_1_shows_each_kind_of_sample_and_the_fields_regime(root):
     fit.accuracy["model"]["test"]["block"] = {"mean": 55.0, "sd": 5.0, "n": 5}
     fit.accuracy["model"]["test"]["regime"] = {"none": 0.1, "one": 0.85, "several": 0.05}
     shown = table_4_1(
-        {"distance": [fit]}, reported, registry.precision_by_id("chapter4_tables")["table_4_1"]
+        {"distance": [fit]}, reported, registry.precision_of("chapter4_tables")["policy_accuracy"]
     ).display
     test = shown[(shown["Set"] == "Test set") & (shown["Scored by"] == "DNF model")]
     assert test.set_index("Samples")["Distance"].to_dict() == {
@@ -284,7 +284,7 @@ def test_table_4_3_puts_the_predicted_conflicts_beside_the_logs(root):
         "uncoupled": {"test": per | {"per_trial": 3.0}},
         "without": {"test": per | {"per_trial": 5.0}},
     }
-    precision = registry.precision_by_id("chapter4_tables")["table_4_3"]
+    precision = registry.precision_of("chapter4_tables")["layer_accuracy"]
     shown = table_4_3({"colour": [layer]}, reported, precision).display.set_index("System")
     assert shown.loc["Predicted conflicts per trial, with the layer", "Colour"] == "2.00"
     assert shown.loc["Predicted conflicts per trial, without the layer", "Colour"] == "5.00"

@@ -127,9 +127,15 @@ def test_figs_4_3_to_4_5_of_the_shipped_fits_show_one_peak_or_none(cohort):
     individual = prepare(settings, fit_input_dir(cohort, "individual"), "distance", False, False)
     dyadic = prepare(settings, fit_input_dir(cohort, "dyadic"), "distance", False, True)
     figures = model_figures(
-        individual, fits["distance"][0], dyadic, fits["negotiation_distance"][0], None
+        individual, fits["distance"][0], dyadic, fits["negotiation_distance"][0]
     )
-    assert set(figures) == {"fig_4_3", "fig_4_4", "fig_4_5"}
+    assert set(figures) == {
+        "first_approach",
+        "second_approach",
+        "conflict_moment",
+        "trial_animation",
+    }
+    del figures["trial_animation"]
     for figure_id, (fig, _) in figures.items():
         titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
         assert titles and all("predicted" in t for t in titles), figure_id
