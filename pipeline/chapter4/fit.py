@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from dnf_core.policies import NO_BLOCK, PARAMETERS, Scenes, regime_shares
+from pipeline import seeds
 from pipeline.chapter4.scenes import TrialIndex
 from pipeline.measures.dyads import dyad_styles
 from pipeline.measures.motion import fit_input_paths
@@ -30,7 +31,7 @@ def box(bounds: dict, names: Sequence[str]) -> np.ndarray:
 
 def split_groups(groups: list[str], seed: int, train_share: float) -> dict[str, str]:
     """'train' or 'test' per group: a seeded random train_share of them train (Section 4.6)."""
-    order = np.random.default_rng(seed).permutation(sorted(groups))
+    order = seeds.stream(seed, "train_test_split").permutation(sorted(groups))
     n_train = int(round(train_share * len(order)))
     return {g: ("train" if k < n_train else "test") for k, g in enumerate(order)}
 
@@ -52,7 +53,7 @@ def style_balanced_trials(
     if trials["style"].isna().any():
         missing = sorted(trials.loc[trials["style"].isna(), "group"].unique())
         raise ValueError(f"no serial/parallel style for training dyads {missing}")
-    rng = np.random.default_rng(seed)
+    rng = seeds.stream(seed, "negotiation_trials")
     shuffled = {
         style: trials[trials["style"] == style].iloc[rng.permutation(n)]
         for style, n in trials["style"].value_counts().sort_index().items()

@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from dnf_core.policies import PARAMETERS, regime_shares, replay, replay_error
+from pipeline import seeds
 from pipeline.chapter4.fit import (
     accuracy_summary,
     as_params,
@@ -67,7 +68,7 @@ class RecoverySettings:
 def generating_set(settings: RecoverySettings, k: int, draw: int = 0) -> dict[str, float]:
     """Generating set k (1-based), its draw-th draw: the reference times log-normal factors,
     inside the box."""
-    rng = np.random.default_rng([fit_seed(settings.seed, "recovery_set", k), draw])
+    rng = seeds.stream(settings.seed, "recovery_set", k, draw)
     out = {}
     for name in PARAMETERS:
         low, high = settings.bounds[name]

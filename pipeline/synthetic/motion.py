@@ -29,6 +29,7 @@ from types import MappingProxyType
 import numpy as np
 import pandas as pd
 
+from pipeline import seeds
 from pipeline.motion_study import DEMOGRAPHICS, DYAD_GENDER_MIX
 from pipeline.synthetic.field_decider import FieldDecider, FieldDeciderSettings
 from pipeline.task_geometry import (
@@ -531,7 +532,7 @@ def simulate_motion(
     )
     prefix = "I" if experiment == "individual" else "D"
     groups = [f"{prefix}{i + 1:02d}" for i in range(per_condition * len(conditions))]
-    root = np.random.SeedSequence([seed, EXPERIMENTS_INDEX[experiment]])
+    root = seeds.sequence(seed, "motion_cohort", EXPERIMENTS_INDEX[experiment])
     participant_seed, *group_seeds = root.spawn(1 + len(groups))
     participants = simulate_participants(
         experiment, groups, np.random.default_rng(participant_seed)
