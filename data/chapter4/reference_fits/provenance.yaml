@@ -1,37 +1,30 @@
 profile: thorough
-optimiser: IPOP-CMA-ES, 2000 evaluations per fit, from the box's centre (policies) or the individual models
-  (layers)
+optimiser: IPOP-CMA-ES, 2000 evaluations
 replicates: 3
-commit: d214e3430285a280465f6ea03c46a612ba29fe67
+commit: 5b875a358c9911fccaf0eefb20f891e09059cb14
 config: config/config.yaml + config/reference_fits.yaml
-command: snakemake --cores 2 --configfile config/reference_fits.yaml -- results/chapter4/<fit>/r<1-3>/fit.json
-  results/chapter4/colour/fit.json
-minutes: 55.3
-machine: 2-core Intel Xeon (AVX-512), beside other work (load about 2-3)
+command: snakemake --cores 2 --configfile config/reference_fits.yaml
+minutes: 115.0
+machine: '2-core AMD EPYC (AVX2, FMA), load 4-5: a test-config run and the default run beside it'
 fit_inputs:
-  dyadic: 8c5082f51d5359c1ede8be304f19c933d1072036f0c8054ee560395178e82ecf
-  individual: 7adb6a5ea0fc32f171a2d43c0f39c267fbd97fb389161b2a9a8d17feda08c09a
-# Added later, from the default cohort regenerated on a 2-core AMD EPYC (AVX2), whose
-# fitting inputs' bytes differ from the AVX-512 machine's (the SHA-256 above do not match);
-# on it every shipped fit replays its recorded training error (to 1e-12) and every policy
-# fit its train and test accuracy exactly (tests/pipeline/chapter4/test_reference_fits.py).
+  dyadic: 4dac39a01afbd853fdffb0b3dd400296422cba59a20e2c46f069993743de0a91
+  individual: 4ce2d61d64b0b308506deb74a087d334e80a9bb0a70a82a3d5c312eaee8bbd06
 fit_input_sums:
   dyadic:
-    rows: 59487
-    t: 335895.05
-    wrist_x: -804.8695160059355
-    wrist_y: -83.58641820723
-    wrist_z: 1878.0488841229885
-    next_block: 155700.0
+    rows: 59543
+    t: 340413.22
+    wrist_x: -533.5688956645394
+    wrist_y: -56.57040789575433
+    wrist_z: 1880.0885681752536
+    next_block: 155279.0
   individual:
-    rows: 46463
-    t: 302933.51
-    wrist_x: -1557.635852728414
-    wrist_y: -1651.5676158810024
-    wrist_z: 1607.6509743980635
-    next_block: 140904.0
+    rows: 46636
+    t: 305402.54
+    wrist_x: -1548.1309069162503
+    wrist_y: -1682.4942780868842
+    wrist_z: 1616.495036021268
+    next_block: 142041.0
 fits:
-- colour/r1/fit.json
 - colour_distance/r1/fit.json
 - colour_distance/r2/fit.json
 - colour_distance/r3/fit.json
