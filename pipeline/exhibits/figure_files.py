@@ -35,8 +35,9 @@ def save(fig: plt.Figure, caption: str, prefix: Path) -> None:
     engine = fig.get_layout_engine()
     if engine is None:
         fig.tight_layout(rect=(0, bottom, 1, 1))
-    else:  # a constrained layout (figures with colour bars) leaves room for the caption too
-        engine.set(rect=(0, bottom, 1, 0.9))
+    else:  # a constrained layout (figures with colour bars) leaves room for the caption too;
+        # its rect is (left, bottom, width, height), not tight_layout's (.., right, top)
+        engine.set(rect=(0, bottom, 1, 1 - bottom))
     prefix.parent.mkdir(parents=True, exist_ok=True)
     for suffix, metadata in (
         (".png", {"Software": None}),
