@@ -9,8 +9,8 @@ import pandas as pd
 
 from pipeline import registry
 from pipeline.errors import NoData
-from pipeline.exhibits.figure_files import save_figure
-from pipeline.exhibits.figures import draw, not_drawn
+from pipeline.exhibits.figure_files import not_drawn, save_figure
+from pipeline.exhibits.figures import draw
 from pipeline.reproduction.compare import read_reported
 
 

@@ -28,6 +28,14 @@ def _caption_share(fig: plt.Figure, caption: str) -> float:
     return min(0.45, max(0.08, (0.08 + lines * CAPTION_POINTS * 1.3 / 72) / height))
 
 
+def not_drawn(reason: str) -> plt.Figure:
+    """The figure of an exhibit the data cannot give: the reason where the plot would be."""
+    fig, ax = plt.subplots(figsize=(6, 2.5))
+    ax.axis("off")
+    ax.text(0.5, 0.5, f"n/a: {reason}", ha="center", va="center", wrap=True)
+    return fig
+
+
 def save(fig: plt.Figure, caption: str, prefix: Path) -> None:
     """Write fig with its caption as <prefix>.png and .pdf, without timestamps, atomically."""
     fig.text(0.01, 0.005, caption, fontsize=CAPTION_POINTS, ha="left", va="bottom", wrap=True)

@@ -35,11 +35,3 @@ def draw(entry: Mapping, data: pd.DataFrame) -> plt.Figure:
     return FIGURES[entry["builder"]](
         data, entry["experiment"], list(entry.get("measures", [])), **entry.get("options", {})
     )
-
-
-def not_drawn(reason: str) -> plt.Figure:
-    """The figure of an exhibit the data cannot give: the reason where the plot would be."""
-    fig, ax = plt.subplots(figsize=(6, 2.5))
-    ax.axis("off")
-    ax.text(0.5, 0.5, f"n/a: {reason}", ha="center", va="center", wrap=True)
-    return fig

@@ -29,7 +29,7 @@ from pipeline.chapter4.moments import (  # noqa: E402
 )
 from pipeline.chapter4.result import FitResult  # noqa: E402
 from pipeline.chapter4.run import FitJob  # noqa: E402
-from pipeline.exhibits.figure_files import save_animation  # noqa: E402
+from pipeline.exhibits.figure_files import not_drawn, save_animation  # noqa: E402
 from pipeline.task_geometry import BLOCK_IDS, BLOCK_SIZE_M, COLOUR_OF_BLOCK, TABLE_SIZE_M  # noqa: E402
 
 # Fig 3.4's three regimes, in the parameters of Eq 4.2 (cells; the same values the dnf_core
@@ -227,8 +227,9 @@ def _figure_4_5(dyadic: FitJob, negotiation: FitResult) -> tuple[plt.Figure, str
     partner's own field) on the right, each with the block the layer predicts for it."""
     substeps = dyadic.settings.substeps
     moment = conflict_moment(dyadic.scenes, dyadic.index.frame, dyadic.split)
-    if moment is None:
-        raise ValueError("no test dyad approaches one block together: Fig 4.5 has no moment")
+    if moment is None:  # a small or real cohort may have none: the figure says so
+        reason = "no test dyad approaches one block together, so Fig 4.5 has no moment"
+        return not_drawn(reason), f"n/a: {reason}."
     row, sample, block, taker = moment
     one = dyadic.scenes.subset(np.array([row]))
     policy, layer = negotiation.policy_arrays(), negotiation.parameter_arrays()

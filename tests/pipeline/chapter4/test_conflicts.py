@@ -68,3 +68,24 @@ def test_fig_4_5_is_the_moment_both_approach_one_block_and_one_of_them_takes_it(
     assert conflict_moment(scenes, index, {"d1": "train"}) is None
     apart = _dyad(_line((18, 2), (12, 5), 10), _line((0, 29), (9, 25.5), 10), 1, 3)
     assert conflict_moment(apart, index, {"d1": "test"}) is None
+
+
+def test_fig_4_5_without_a_moment_is_drawn_as_not_available():
+    """A cohort whose test dyads never approach one block together (a small or a real one)
+    gets a figure that says so, not a failed run."""
+    from types import SimpleNamespace
+
+    import matplotlib.pyplot as plt
+
+    from pipeline.exhibits.chapter4.figures import _figure_4_5
+
+    scenes = _dyad(_line((18, 28), (12, 25), 10), _line((0, 29), (9, 25.5), 10), 2, 3)
+    index = pd.DataFrame({"group": ["d1"], "trial": ["H"], "agent": ["p1"]})
+    job = SimpleNamespace(
+        scenes=scenes, index=SimpleNamespace(frame=index), split={"d1": "train"},
+        settings=SimpleNamespace(substeps=1),
+    )  # fmt: skip
+    fig, detail = _figure_4_5(job, negotiation=None)
+    assert detail.startswith("n/a: no test dyad approaches one block together")
+    assert [t.get_text() for ax in fig.axes for t in ax.texts] == [detail[:-1]]
+    plt.close(fig)
