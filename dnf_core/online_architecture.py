@@ -26,7 +26,9 @@ class OnlineArchitecture:
     field fed its own hand and the partner field fed the partner's wrist, coupled. Each step
     returns both decisions, with the layer and without it (the own integrator alone).
 
-    colour_of_block (K,): each block's colour index in the colour order; blocks (T, K, 2).
+    colour_of_block (K,) or (T, K): each block's colour index in the colour order, the same
+    in every scene or per scene (a task whose items' kinds stand for the colours); blocks
+    (T, K, 2).
     """
 
     def __init__(
@@ -81,15 +83,13 @@ class OnlineArchitecture:
     ) -> tuple[np.ndarray, np.ndarray]:
         """One sample: own_hand, partner_wrist (T, 2) cells; on_table (T, K). Returns the
         decisions with the layer and without it, (T,) blocks 1..K, NO_BLOCK or UNDECIDED."""
+        kinds = np.broadcast_to(self.colour_of_block, on_table.shape)
         colours = np.stack(
-            [
-                on_table[:, self.colour_of_block == c].any(axis=1)
-                for c in range(self.colour.present.shape[1])
-            ],
+            [(on_table & (kinds == c)).any(axis=1) for c in range(self.colour.present.shape[1])],
             axis=1,
         )
         selected = self.colour.step(colours)
-        shortlist = on_table & (self.colour_of_block[None, :] == selected[:, None])
+        shortlist = on_table & (kinds == selected[:, None])
         without = self.own.step(own_hand, shortlist)  # writes the shared wrist and shortlist
         self.scenes.partner_wrist[:, 0] = partner_wrist
         for _ in range(self.substeps):

@@ -13,8 +13,8 @@
 #   evidence ledger cells (table|row|column, * and ? as wildcards) whose derived checks test
 #            the numbers the claim rests on, and whose data rows would test it on real data.
 #   simulation  (optional) the closed-loop prediction of the same effect: experiment (exp1,
-#            exp2), measure, and the thesis's finding for first minus other condition:
-#            lower, higher or no difference.
+#            exp2, car), measure, and the thesis's finding for first minus other condition:
+#            lower, higher or no difference; or a list of them, all to be reached.
 #   note     (optional) what a reader should know beside the verdict.
 claims:
   - id: distance-accuracy
@@ -233,6 +233,10 @@ claims:
       - "text_6.6|model_vs_wizard/robot_task_share|p >= 0.05"
       - "text_6.6|model_vs_wizard/conflicts|p >= 0.05"
     evidence: ["text_6.6|model_vs_wizard/*|p", "6.4|*|*"]
+    simulation:
+      - {experiment: car, measure: completion_time, thesis: no difference}
+      - {experiment: car, measure: robot_task_share, thesis: no difference}
+      - {experiment: car, measure: conflicts, thesis: no difference}
   - id: car-bayes-similar
     section: "6.7, Table 6.8"
     words: "A further Bayesian comparison of the data revealed a high probability of similarity between these two conditions."

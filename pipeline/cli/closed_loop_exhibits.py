@@ -13,13 +13,13 @@ import pandas as pd
 from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.figures import animate_session, busiest_moment, session_snapshot
 from pipeline.exhibits.closed_loop.tables import decisions_table, effects_table
-from pipeline.measures.hrc import objective_measures
+from pipeline.measures.hrc import every_objective_measure
 from pipeline.reproduction.compare import read_reported
 
 
 def _exhibits(args: argparse.Namespace) -> None:
     characters = pd.read_csv(args.sessions, dtype={"character": str})
-    measures = objective_measures(characters)
+    measures = every_objective_measure(characters)
     reported = read_reported(args.reported)
     pace = json.loads(Path(args.pace).read_text())
     frames = pickle.loads(Path(args.frames).read_bytes())

@@ -10,14 +10,14 @@ import pandas as pd
 from pipeline.cli.arguments import json_value
 from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.power import target_power_table
-from pipeline.measures.hrc import objective_measures
+from pipeline.measures.hrc import every_objective_measure
 from pipeline.reproduction.compare import read_reported
 from pipeline.seeds import stream
 
 
 def _power(args: argparse.Namespace) -> None:
     spreads = {
-        "sessions": objective_measures(pd.read_csv(args.sessions, dtype={"character": str})),
+        "sessions": every_objective_measure(pd.read_csv(args.sessions, dtype={"character": str})),
         "HRC input": pd.read_csv(args.measures),
     }
     power = args.power

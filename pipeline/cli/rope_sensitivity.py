@@ -11,14 +11,14 @@ import pandas as pd
 from pipeline.cli.arguments import json_value
 from pipeline.cli.rule_exhibits import write_rule_exhibits
 from pipeline.exhibits.closed_loop.rope_sensitivity import rope_curves, rope_figure, rope_table
-from pipeline.measures.hrc import objective_measures
+from pipeline.measures.hrc import every_objective_measure
 
 WIDTHS = np.round(np.linspace(0.005, 0.5, 100), 4)
 
 
 def _rope_sensitivity(args: argparse.Namespace) -> None:
     spreads = {
-        "sessions": objective_measures(pd.read_csv(args.sessions, dtype={"character": str})),
+        "sessions": every_objective_measure(pd.read_csv(args.sessions, dtype={"character": str})),
         "HRC input": pd.read_csv(args.measures),
     }
     curves = {name: rope_curves(m, WIDTHS, args.bayes) for name, m in spreads.items()}

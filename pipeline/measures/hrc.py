@@ -85,14 +85,9 @@ def car_trials(characters: pd.DataFrame, questionnaire: pd.DataFrame) -> pd.Data
     """One row per car-assembly participant and trial (Section 6.5): trial position,
     condition, completion time, robot task share (parts of 7), conflicts, and each PeRDITA
     dimension (the sum of its items)."""
-    car = characters[characters["experiment"] == "car"]
-    if car.empty:
+    trials = _car_objective_trials(characters)
+    if trials.empty:
         return pd.DataFrame(columns=["participant", "trial", "condition", *CAR_MEASURES])
-    trials = car.assign(
-        trial=car["session_order"],
-        completion_time=car["time_s"],
-        robot_task_share=car["blocks_robot"] / car["blocks_total"],
-    )[["participant", "trial", "condition", "completion_time", "robot_task_share", "conflicts"]]
     items = questionnaire[
         (questionnaire["experiment"] == "car") & (questionnaire["instrument"] == "perdita")
     ]
@@ -101,6 +96,25 @@ def car_trials(characters: pd.DataFrame, questionnaire: pd.DataFrame) -> pd.Data
     ).reset_index()
     merged = trials.merge(perdita, on=["participant", "trial"], how="left")
     return merged.sort_values(["participant", "trial"]).reset_index(drop=True)
+
+
+def _car_objective_trials(characters: pd.DataFrame) -> pd.DataFrame:
+    """The car rows as trials: participant, trial, condition and the objective measures."""
+    car = characters[characters["experiment"] == "car"]
+    return car.assign(
+        trial=car["session_order"],
+        completion_time=car["time_s"],
+        robot_task_share=car["blocks_robot"] / car["blocks_total"],
+    )[["participant", "trial", "condition", "completion_time", "robot_task_share", "conflicts"]]
+
+
+def every_objective_measure(characters: pd.DataFrame) -> pd.DataFrame:
+    """The objective measures of every experiment in the rows, tidy as `objective_measures`:
+    Chapter 5's per session, the car task's per participant and condition as the mean over
+    its trials (Table 6.4)."""
+    sessions = objective_measures(characters[characters["experiment"].isin(CHARACTER_EXPERIMENTS)])
+    car = _car_objective_trials(characters)
+    return pd.concat([sessions] + ([_car_means(car)] if not car.empty else []), ignore_index=True)
 
 
 def _car_means(trials: pd.DataFrame) -> pd.DataFrame:

@@ -83,7 +83,7 @@ class Claim:
     words: str
     checks: tuple[str, ...] = ()
     evidence: tuple[str, ...] = ()
-    simulation: Mapping | None = None
+    simulation: tuple[Mapping, ...] = ()  # the closed-loop predictions of the claim's effects
     note: str = ""
 
 
@@ -127,16 +127,18 @@ def read_claims(path: Path) -> list[Claim]:
         for cell in entry.get("evidence", []):
             if _cell(str(cell)) is None:
                 raise ClaimsError(f"{where}: evidence {cell!r}: expected 'table|row|column'")
-        simulation = entry.get("simulation")
-        if simulation is not None and (
-            not isinstance(simulation, dict)
-            or set(simulation) != {"experiment", "measure", "thesis"}
-            or simulation["thesis"] not in FINDINGS
-        ):
-            raise ClaimsError(
-                f"{where}: simulation {simulation!r}: expected experiment, measure and thesis "
-                f"(one of {', '.join(FINDINGS)})"
-            )
+        simulation = entry.get("simulation", [])
+        simulation = [simulation] if isinstance(simulation, dict) else simulation
+        for effect in simulation:
+            if (
+                not isinstance(effect, dict)
+                or set(effect) != {"experiment", "measure", "thesis"}
+                or effect["thesis"] not in FINDINGS
+            ):
+                raise ClaimsError(
+                    f"{where}: simulation {effect!r}: expected experiment, measure and thesis "
+                    f"(one of {', '.join(FINDINGS)}), or a list of them"
+                )
         claims.append(
             Claim(
                 id=str(entry["id"]),
@@ -144,7 +146,7 @@ def read_claims(path: Path) -> list[Claim]:
                 words=str(entry["words"]),
                 checks=tuple(map(str, entry.get("checks", []))),
                 evidence=tuple(map(str, entry.get("evidence", []))),
-                simulation=simulation,
+                simulation=tuple(simulation),
                 note=str(entry.get("note", "")),
             )
         )
@@ -306,17 +308,18 @@ def judge(
         data_status = "match" if data.verdict.eq("match").all() else "differs"
     elif simulated:
         reasons.append(f"{simulated} of {len(data)} data rows from simulated inputs")
-    simulation, found = "", None
-    if claim.simulation is not None and effects is not None:
-        found = simulation_finding(
-            effects, claim.simulation["experiment"], claim.simulation["measure"], alpha
-        )
+    simulation, outcomes = "", []
+    for effect in claim.simulation if effects is not None else ():
+        found = simulation_finding(effects, effect["experiment"], effect["measure"], alpha)
         if found is not None:
-            simulation = "reproduced" if found[0] == claim.simulation["thesis"] else "missed"
+            outcomes.append(found[0] == effect["thesis"])
             reasons.append(
-                f"sessions: {found[0]} (difference {found[1]:+.3g}, p {found[2]:.3g}); "
-                f"thesis: {claim.simulation['thesis']}"
+                f"sessions{'' if len(claim.simulation) == 1 else ' ' + effect['measure']}: "
+                f"{found[0]} (difference {found[1]:+.3g}, p {found[2]:.3g}); "
+                f"thesis: {effect['thesis']}"
             )
+    if outcomes and len(outcomes) == len(claim.simulation):  # every prediction, each reached
+        simulation = "reproduced" if all(outcomes) else "missed"
     if thesis == "contradicted":
         verdict = CONTRADICTED
     elif data_status:

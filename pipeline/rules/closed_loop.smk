@@ -1,4 +1,4 @@
-# Closed-loop HRC sessions (Chapter 5): the fitted architecture as the robot; the sessions as
+# Closed-loop HRC sessions (Chapters 5-6): the fitted architecture as the robot; the sessions as
 # an HRC input (input.hrc: closed_loop) and their own exhibits (in every run).
 CLOSED_LOOP_FITS = {
     "policy": "results/chapter4/colour_distance/r1/fit.json",
@@ -39,6 +39,7 @@ rule closed_loop_sessions:
     input:
         **CLOSED_LOOP_FITS,
         pace="results/closed_loop/pace.json",
+        car_orders=config["closed_loop"]["car_orders"],
     output:
         characters="results/closed_loop/sessions.csv",
         samples="results/closed_loop/samples.parquet",
@@ -57,7 +58,7 @@ rule closed_loop_sessions:
         "python -m pipeline simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
         " --substeps {params.substeps}"
         " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer} --pace {input.pace}"
-        " --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
+        " --car-orders {input.car_orders} --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
 if CLOSED_LOOP_HRC:

@@ -1,9 +1,12 @@
-"""Closed-loop HRC sessions (Chapter 5): the fitted architecture acts as the robot.
+"""Closed-loop HRC sessions (Chapters 5-6): the fitted architecture acts as the robot.
 
 A simulated person and a robot build the characters H 2 5 3 E 6 9 8 from seven blocks in
 the colour order (Section 5.4), in two sessions per participant with counterbalanced
 condition order (Section 5.1): Experiment 1 the model with the negotiation layer against
-the model without it, Experiment 2 the model with it against a human "Wizard of Oz".
+the model without it, Experiment 2 the model with it against a human "Wizard of Oz". In
+Chapter 6's car task the same two assemble a toy car from seven parts in the assembly order
+(`pipeline.synthetic.session_tasks`), six trials per participant in Table 6.1's orders of
+the model (with the layer) and the wizard, with the same fitted models and no retraining.
 
 - The robot: a planar arm (`pipeline.synthetic.robot`) whose decisions reach its
   controller only at the ready position and at the ready-to-grasp pose; once a grasp has
@@ -39,26 +42,21 @@ from dnf_core.colour_policy import demonstrate
 from dnf_core.online_architecture import OnlineArchitecture
 from dnf_core.policies import NO_BLOCK
 from pipeline import seeds
-from pipeline.characters import blocks_of
 from pipeline.constants import HRC_CHARACTERS, HRC_CONDITIONS
 from pipeline.synthetic.motion import Hand, MotionSettings, Scene, choose_block
 from pipeline.synthetic.robot import Arm, RobotSettings
+from pipeline.synthetic.session_tasks import CAR, N_KINDS, TASKS, SessionTask, Slot, take_slot
 from pipeline.synthetic.wizard import WizardSettings, wizard_decision
 from pipeline.task_geometry import (
     BLOCK_HEIGHT_M,
     BLOCK_IDS,
-    COLOUR_OF_BLOCK,
-    COLOUR_ORDER,
     Grid,
     initial_layout,
-    placement_order,
     rest_xy,
-    segment_xy,
 )
 
 EXPERIMENTS = ("exp1", "exp2")
-RIGHT_HANDED = {"exp1": 38, "exp2": 37}  # of 40 (Sections 5.5.1-5.5.2)
-COLOUR_INDEX = np.array([COLOUR_ORDER.index(COLOUR_OF_BLOCK[b]) for b in BLOCK_IDS])
+RIGHT_HANDED = {"exp1": (38, 40), "exp2": (37, 40), "car": (14, 16)}  # Sections 5.5, 6.4
 
 
 @dataclass(frozen=True)
@@ -109,26 +107,60 @@ def session_settings(
 
 @dataclass
 class Plan:
-    """One participant: experiment, id, the two sessions' conditions in order, and per
-    session the characters in their order with their block layouts."""
+    """One participant: experiment, id, the sessions' conditions in order (two in Chapter
+    5, the car task's six trials), and per session the characters (or the car) in their
+    order with their block (or part) layouts."""
 
     experiment: str
     participant: str
-    conditions: tuple[str, str]
+    conditions: tuple[str, ...]
     characters: list[list[str]]
     layouts: list[list[np.ndarray]]
     handedness: str
 
+    @property
+    def task(self) -> SessionTask:
+        return TASKS[self.experiment]
 
-def plans(settings: SessionSettings, seed: int) -> list[Plan]:
-    """Counterbalanced condition orders, random character orders and block layouts."""
+
+def _hands(experiment: str, n: int, rng: np.random.Generator) -> np.ndarray:
+    right, of = RIGHT_HANDED[experiment]
+    right = min(n, round(right * n / of))
+    return rng.permutation(["right"] * right + ["left"] * (n - right))
+
+
+def car_plans(seed: int, orders: pd.DataFrame) -> list[Plan]:
+    """The car task (Section 6.3): Table 6.1's 16 participants in its trial orders, one trial
+    a session, each trial's parts in a random line across or along the table. Their ids are
+    the calibrated cohort's (C01-C16), whose questionnaires they answer."""
+    rng = seeds.stream(seed, "car_session_plans")
+    people = sorted(orders["participant"].unique())
+    hands = _hands(CAR, len(people), rng)
+    out = []
+    for p, person in enumerate(people):
+        trials = orders[orders["participant"] == person].sort_values("trial")
+        conditions = tuple(trials["condition"])
+        layouts = [
+            [initial_layout(int(rng.integers(2)), rng.permutation(len(BLOCK_IDS)))]
+            for _ in conditions
+        ]
+        out.append(
+            Plan(CAR, f"C{person:02d}", conditions, [[CAR]] * len(conditions), layouts, hands[p])
+        )
+    return out
+
+
+def plans(
+    settings: SessionSettings, seed: int, car_orders: pd.DataFrame | None = None
+) -> list[Plan]:
+    """Counterbalanced condition orders, random character orders and block layouts; the car
+    task's plans after them when its trial orders are given."""
     out = []
     for e, experiment in enumerate(EXPERIMENTS):
         rng = seeds.stream(seed, "session_plans", e)
         n = settings.participants
         first = rng.permutation(np.arange(n) % 2)
-        right = min(n, round(RIGHT_HANDED[experiment] * n / 40))
-        hands = rng.permutation(["right"] * right + ["left"] * (n - right))
+        hands = _hands(experiment, n, rng)
         conditions = HRC_CONDITIONS[experiment]
         for p in range(n):
             order = (conditions[first[p]], conditions[1 - first[p]])
@@ -146,17 +178,19 @@ def plans(settings: SessionSettings, seed: int) -> list[Plan]:
             out.append(
                 Plan(experiment, f"{experiment}_p{p + 1:02d}", order, characters, layouts, hands[p])
             )
-    return out
+    return out + ([] if car_orders is None else car_plans(seed, car_orders))
 
 
 @dataclass
 class World:
-    """One character being built: blocks, segments, the person's hand, the robot's arm."""
+    """One character (or car) being built: its task, blocks (or parts), the slots still to
+    fill, the person's hand, the robot's arm."""
 
     condition: str
     character: str
+    task: SessionTask
     scene: Scene
-    segments: list[str]
+    slots: list[Slot]
     hand: Hand
     arm: Arm
     start: float
@@ -203,8 +237,9 @@ class Participant:
         self.world = World(
             self.plan.conditions[self.session],
             character,
+            self.plan.task,
             Scene(xy, list(BLOCK_IDS)),
-            list(placement_order(character)),
+            self.plan.task.slots(character),
             hand,
             Arm(self.s.robot),
             start=t,
@@ -224,7 +259,7 @@ class Participant:
                 "session_order": self.session + 1,
                 "character_order": self.index + 1,
                 "character": w.character,
-                "blocks_total": blocks_of(w.character),
+                "blocks_total": len(w.task.slots(w.character)),
                 "blocks_robot": w.blocks_robot,
                 "time_s": round(w.end - w.start, 1),
                 "conflicts": w.conflicts,
@@ -252,9 +287,11 @@ class Participant:
                 and self.rng.random() < self.s.human.notice_robot
             ):
                 avoid.add(w.robot_target)
-            available = [b for b in w.scene.remaining if b not in avoid]
+            available = w.task.current(
+                w.scene.remaining, [b for b in w.scene.remaining if b not in avoid]
+            )  # the instructed order; then by distance, as in the Chapter 4 simulator
             block = choose_block(
-                "colour_distance", w.scene, available, w.hand.xy(t), self.adherence, self.rng
+                "distance", w.scene, available, w.hand.xy(t), self.adherence, self.rng
             )
             if block is None:
                 w.human_at = t + 0.5
@@ -268,16 +305,16 @@ class Participant:
                 w.human, w.human_target, w.human_at = "decide", None, t + self.latency()
                 return
             w.scene.remaining.remove(block)
-            segment = w.segments.pop(0)
+            slot = take_slot(w.slots, w.task.kind_of_item[block])
             place = w.hand.move_to(
                 t + self.s.motion.grasp_dwell_s,
-                segment_xy(segment),
+                slot.xy,
                 BLOCK_HEIGHT_M,
                 self.s.motion.lift_m,
             )
             w.human, w.human_target = "carry", None
             w.human_at = place + self.s.motion.release_dwell_s
-            if not w.segments:
+            if not w.slots:
                 w.end = place
         elif w.human == "carry":
             w.human, w.human_at = "decide", t + self.latency()
@@ -320,10 +357,10 @@ class Participant:
             if block in w.scene.remaining:
                 w.scene.remaining.remove(block)
                 w.blocks_robot += 1
-                segment = w.segments.pop(0)
+                slot = take_slot(w.slots, w.task.kind_of_item[block])
                 w.robot, w.robot_target = "carry", None
-                w.robot_at = w.arm.hold(w.arm.move_to(t, segment_xy(segment)), s.place_s)
-                if not w.segments:
+                w.robot_at = w.arm.hold(w.arm.move_to(t, slot.xy), s.place_s)
+                if not w.slots:
                     w.end = w.robot_at
             else:  # the person took it during the grasp (already counted at the pose)
                 w.robot, w.robot_target = "return", None
@@ -343,15 +380,17 @@ def simulate_sessions(
     seed: int,
     record: str | None = None,
     only: list[str] | None = None,
+    car_orders: pd.DataFrame | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """Every participant's two sessions. Returns the hrc_characters rows, the samples
-    (per step: positions, states and the model's decisions) and, for the participant
-    named `record` (default: the first of Experiment 1 to start with the negotiation layer),
-    the fields, hand, gripper and blocks of its first character at every step. `only`
-    restricts the run to some participants (each keeps its own plan and random stream)."""
+    """Every participant's sessions (and, given Table 6.1's trial orders, the car task's
+    trials). Returns the hrc_characters rows, the samples (per step: positions, states and
+    the model's decisions) and, for the participant named `record` (default: the first of
+    Experiment 1 to start with the negotiation layer), the fields, hand, gripper and blocks
+    of its first character at every step. `only` restricts the run to some participants
+    (each keeps its own plan and random stream)."""
     people = [
         Participant(p, settings, seeds.stream(seed, "session_person", k))
-        for k, p in enumerate(plans(settings, seed))
+        for k, p in enumerate(plans(settings, seed, car_orders))
         if only is None or p.participant in only
     ]
     if record is None:
@@ -366,8 +405,8 @@ def simulate_sessions(
         {k: np.array([v]) for k, v in layer.items()},
         grid.shape,
         np.stack([grid.cells(w.scene.xy[:, 0], w.scene.xy[:, 1]) for w in starts]),
-        COLOUR_INDEX,
-        demonstrate(list(range(len(COLOUR_ORDER))), len(COLOUR_ORDER)),
+        np.stack([p.plan.task.kind_index for p in people]),
+        demonstrate(list(range(N_KINDS)), N_KINDS),
         substeps=settings.substeps,
     )
     samples, frames = [], {"t": [], "fields": [], "blocks": [], "hand": [], "robot": []}
@@ -393,6 +432,7 @@ def simulate_sessions(
                 continue
             w = p.world
             model = {"negotiation": with_layer[k], "no_negotiation": without[k]}
+            model["model"] = model["negotiation"]  # the car task's model: the whole architecture
             while min(w.human_at, w.robot_at) <= t and w.end is None:
                 if w.human_at <= w.robot_at:
                     p.human_step(w.human_at)

@@ -3,12 +3,12 @@
 A person who sees the table (the overhead camera) and commands the robot at the same
 moments the model does: at the ready position, then within a second at the ready-to-grasp
 pose (confirm, change, or wait; a wait is decided again each second). The wizard follows
-the colour order, avoids the block the participant is reaching for as soon as it has seen
-the reach (after its reaction delay), leaves the participant the block nearest their hand
-when the colour has more than one, and otherwise takes the block of the current colour
-nearest the robot's gripper. Its two parameters are assumptions in the config
-(closed_loop.wizard): the reaction delay, and the share of decisions that miss the
-participant's reach.
+the colour order (in the car task, the assembly order), avoids the block the participant
+is reaching for as soon as it has seen the reach (after its reaction delay), leaves the
+participant the block nearest their hand when the colour has more than one, and otherwise
+takes the block of the current colour nearest the robot's gripper. Its two parameters are
+assumptions in the config (closed_loop.wizard): the reaction delay, and the share of
+decisions that miss the participant's reach.
 """
 
 from __future__ import annotations
@@ -18,7 +18,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from dnf_core.policies import NO_BLOCK
-from pipeline.task_geometry import current_colour_blocks
 
 
 @dataclass(frozen=True)
@@ -40,7 +39,7 @@ def wizard_decision(world, t: float, settings: WizardSettings, rng: np.random.Ge
         and rng.random() >= settings.lapse
         else None
     )
-    options = [b for b in current_colour_blocks(remaining, remaining) if b != seen]
+    options = [b for b in world.task.current(remaining, remaining) if b != seen]
     if len(options) > 1 and seen is None:  # leave the participant the block nearest them
         hand = world.hand.xy(t - settings.delay_s)
         options.remove(

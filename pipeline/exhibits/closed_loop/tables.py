@@ -1,8 +1,9 @@
 """The closed-loop sessions' effects beside the thesis's: per experiment and objective
 measure, the sessions' means per condition, the difference, Cohen's d (pooled SD) and d_z
 (paired), the paired t and the thesis's one-way ANOVA p, beside the means the thesis prints
-(Tables 5.2, 5.7) and whether the findings agree; and what the robot decided. Power for
-target effects is in `power`, the ROPE sensitivity in `rope_sensitivity` (this package).
+(Tables 5.2, 5.7 and the car task's 6.4) and whether the findings agree; and what the
+robot decided. Power for target effects is in `power`, the ROPE sensitivity in
+`rope_sensitivity` (this package).
 """
 
 from __future__ import annotations
@@ -21,6 +22,8 @@ from pipeline.findings import finding
 from pipeline.measures.hrc import paired_values
 
 OBJECTIVE = ("completion_time", "robot_task_share", "conflicts")
+# The thesis's means of each experiment's conditions: Chapter 5's and the car task's.
+MEANS_TABLES = {**DESCRIPTIVE_TABLES, "car": "6.4"}
 
 
 def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> float:
@@ -31,23 +34,35 @@ def _printed(reported: pd.DataFrame, table: str, row: str, column: str) -> float
 
 
 def thesis_difference(reported: pd.DataFrame, experiment: str, measure: str) -> float:
-    """The thesis's first-minus-second difference of condition means (Tables 5.2, 5.7)."""
+    """The thesis's first-minus-second difference of condition means (Tables 5.2, 5.7, 6.4)."""
     first, second = HRC_CONDITIONS[experiment]
-    table = DESCRIPTIVE_TABLES[experiment]
+    table = MEANS_TABLES[experiment]
     return _printed(reported, table, measure, f"{first}/mean") - _printed(
         reported, table, measure, f"{second}/mean"
     )
 
 
-def thesis_anova_p(reported: pd.DataFrame) -> dict[tuple[str, str], tuple[str, float]]:
-    """(experiment, measure) -> (Appendix A table, its printed ANOVA p) for the objective
-    measures' one-way ANOVA tables of the registry (NaN where the thesis's p is illegible)."""
+def thesis_anova_p(reported: pd.DataFrame) -> dict[tuple[str, str], tuple[str, float, str]]:
+    """(experiment, measure) -> (source, p, as printed) for the objective measures: the
+    printed ANOVA p of the registry's one-way ANOVA tables (Appendix A; NaN where
+    illegible), and for the car task the text's bound (Section 6.6: "No significant
+    difference ... in any of the measures", p > 0.05)."""
     out = {}
     for entry in registry.tables().values():
         if entry.get("builder") == "anova" and len(entry.get("measures", [])) == 1:
             table = entry["reported"]
             key = (entry["experiment"], entry["measures"][0])
-            out[key] = (table, _printed(reported, table, "Columns", "p"))
+            p = _printed(reported, table, "Columns", "p")
+            out[key] = (table, p, f"{p:.3g}")
+    for measure in OBJECTIVE:
+        row = f"model_vs_wizard/{measure}"
+        hit = reported[(reported.table == "text_6.6") & (reported.row == row)]
+        if len(hit) and not pd.isna(hit["value"].iloc[0]):
+            out[("car", measure)] = (
+                "text_6.6",
+                float(hit["value"].iloc[0]),
+                hit["printed"].iloc[0],
+            )
     return out
 
 
@@ -61,7 +76,8 @@ def effects_table(
     calibrated = None if pace is None else (pace["experiment"], pace["condition"])
     printed_p = thesis_anova_p(reported)
     rows, values = [], []
-    for experiment in DESCRIPTIVE_TABLES:
+    present = set(measures["experiment"])
+    for experiment in (e for e in MEANS_TABLES if e in present):
         first, second = HRC_CONDITIONS[experiment]
         labels = CONDITION_LABELS[experiment]
         for measure in OBJECTIVE:
@@ -72,7 +88,7 @@ def effects_table(
             paired = stats.ttest_rel(a, b)
             low, high = paired.confidence_interval(0.95)
             anova_p = anova1({first: a, second: b}).p
-            source, thesis_p = printed_p.get((experiment, measure), ("-", np.nan))
+            source, thesis_p, printed = printed_p.get((experiment, measure), ("-", np.nan, ""))
             thesis_finding = finding(thesis_diff, thesis_p, alpha)
             sessions_finding = finding(diff, anova_p, alpha)
             rows.append(
@@ -88,7 +104,7 @@ def effects_table(
                     "p (paired t)": f"{paired.pvalue:.3g}",
                     "p (ANOVA, as the thesis)": f"{anova_p:.3g}",
                     "Thesis difference": f"{thesis_diff:+.3f}" if np.isfinite(thesis_diff) else "-",
-                    "Thesis ANOVA p": f"{thesis_p:.3g} ({source})"
+                    "Thesis ANOVA p": f"{printed} ({source})"
                     if np.isfinite(thesis_p)
                     else f"illegible ({source})",
                     "Thesis finding": thesis_finding,
@@ -111,15 +127,18 @@ def effects_table(
             ]
     notes = (
         "Sessions: the closed-loop simulation with the fitted Chapter 4 architecture as the "
-        "robot (Experiment 1: with vs without the negotiation layer; Experiment 2: with it vs "
-        "the wizard). Difference: the first condition minus the other, per-participant "
-        "measures (Section 5.6). Thesis difference: from the means of Tables 5.2 and 5.7.",
+        "robot (Experiment 1: with vs without the negotiation layer; Experiment 2 and the car "
+        "task: with it vs the wizard). Difference: the first condition minus the other, "
+        "per-participant measures (Section 5.6; the car task's, means over the three trials "
+        "of a condition, Table 6.4). Thesis difference: from the means of Tables 5.2, 5.7 "
+        "and 6.4.",
         "d: difference over the pooled SD; d_z: mean paired difference over its SD. 95% CI: "
         "of the mean paired difference over the participants (paired t).",
         f"Findings at alpha = {alpha:g}, by the thesis's one-way ANOVA: 'lower' or 'higher' "
         "(the first condition against the other) where p < alpha, else 'no difference'; the "
-        "thesis's from its Appendix A p, '-' where that p is illegible (the claims table "
-        "takes the finding from the thesis's text there). Agrees: the two findings are the "
+        "thesis's from its Appendix A p (the car task's from Section 6.6's text: no "
+        "difference in any measure, p > 0.05), '-' where that p is illegible (the claims "
+        "table takes the finding from the thesis's text there). Agrees: the two findings are the "
         "same; a difference in the same direction that one side finds significant and the "
         "other does not is a disagreement.",
         "Calibration: none; every number is a prediction of the simulation."

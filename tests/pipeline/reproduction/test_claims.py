@@ -118,6 +118,28 @@ def test_the_simulation_reproduces_or_misses_by_direction_and_significance(repor
     assert hit.thesis_numbers == "holds"  # the thesis's own verdict is kept beside it
 
 
+def test_a_claim_of_several_predictions_is_reproduced_only_when_each_is(reported):
+    rows = thesis_ledger(reported)
+    measures = ["Task Completion Time", "Robot Task Share", "Conflicts"]
+
+    def car(ps: list[float]) -> pd.DataFrame:
+        return pd.DataFrame(
+            {
+                "Experiment": ["car"] * 3,
+                "Measure": measures,
+                "Difference": ["+1.000"] * 3,
+                "p (ANOVA, as the thesis)": [f"{p:.3g}" for p in ps],
+            }
+        )
+
+    alike = judged(reported, car([0.4, 0.5, 0.6]), ledger_rows=rows).loc["car-no-difference"]
+    one_off = judged(reported, car([0.4, 0.001, 0.6]), ledger_rows=rows).loc["car-no-difference"]
+    lacking = judged(reported, car([0.4, 0.5, 0.6])[:2], ledger_rows=rows).loc["car-no-difference"]
+    assert alike.verdict == claims.SIMULATION_REPRODUCED
+    assert one_off.verdict == claims.SIMULATION_MISSED and "robot_task_share: higher" in one_off.why
+    assert lacking.simulation == "-"  # a prediction the sessions lack judges nothing
+
+
 def test_a_check_nothing_else_tests_never_makes_a_claim_hold(reported):
     restating = claims.Claim("c", "4.8", "84.69 %", checks=("4.1|model/test|distance > 80",))
     row = claims.judge(

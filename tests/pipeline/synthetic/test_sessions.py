@@ -1,5 +1,7 @@
-"""Closed-loop sessions: when decisions count, what a conflict is, the wizard's delay, and
-that a session log is a valid HRC input."""
+"""Closed-loop sessions: when decisions count, what a conflict is, the wizard's delay, that
+a session log is a valid HRC input, and the car task's rules (Chapter 6)."""
+
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -7,6 +9,7 @@ import pytest
 
 from pipeline.ingest.hrc import HRC_CHARACTERS_SCHEMA, read_validated
 from pipeline.measures.hrc import objective_measures
+from pipeline.synthetic.session_tasks import BLOCKS, CAR_TASK, N_KINDS, TASKS, take_slot
 from pipeline.synthetic.sessions import (
     Participant,
     Plan,
@@ -23,10 +26,13 @@ POLICY = dict(tau=3, h=-4, c_e=15, s_e=2, c_i=5, s_i=6, beta=4, c_gi=-0.05, s_w=
 LAYER = dict(tau=3, h=-4, beta=4, s_w=6, c_e=0, s_e=1, c_i=30, s_i=1.5, c_gi=0.0)
 
 
-def participant(condition="negotiation") -> Participant:
+ORDERS = pd.read_csv(Path(__file__).parents[3] / "data/reported/table_6_1_orders.csv")
+
+
+def participant(condition="negotiation", experiment="exp1", trial="H") -> Participant:
     layout = initial_layout(0, np.arange(7))
     plan = Plan(
-        "exp1", "p", (condition, "no_negotiation"), [["H"], ["H"]], [[layout], [layout]], "right"
+        experiment, "p", (condition, "wizard"), [[trial], [trial]], [[layout], [layout]], "right"
     )
     person = Participant(plan, SessionSettings(participants=2), np.random.default_rng(0))
     person.start(0.0)
@@ -112,3 +118,67 @@ def test_a_session_log_is_a_valid_hrc_input(sessions, tmp_path):
 def test_the_same_seed_gives_the_same_sessions(sessions):
     again, _, _ = simulate_sessions(SessionSettings(participants=2), POLICY, LAYER, seed=1)
     pd.testing.assert_frame_equal(again, sessions[0])
+
+
+def test_the_car_parts_come_in_the_assembly_order_the_wheels_in_any():
+    everything = list(range(1, 8))
+    kinds = dict(CAR_TASK.kind_of_item)
+    assert [kinds[b] for b in CAR_TASK.current(everything, everything)] == ["chassis"]
+    assert [kinds[b] for b in CAR_TASK.current(everything[1:], everything[1:])] == ["cabin"]
+    wheels = CAR_TASK.current(everything[2:], everything[2:])
+    assert len(wheels) == 4 and {kinds[b] for b in wheels} == {"wheel"}
+    assert [kinds[b] for b in CAR_TASK.current([7], [7])] == ["spoiler"]
+    # the person avoiding the robot's wheel still has the other wheels, not the spoiler
+    assert 7 not in CAR_TASK.current(everything[2:], everything[3:])
+
+
+def test_a_part_goes_to_a_mount_of_its_kind_a_block_to_the_next_segment():
+    slots = CAR_TASK.slots("car")
+    assert [s.kind for s in slots].count("wheel") == 4 and len(slots) == 7
+    wheel = take_slot(slots, "wheel")
+    assert wheel.kind == "wheel" and len(slots) == 6 and slots[0].kind == "chassis"
+    segments = BLOCKS.slots("H")
+    first = segments[0].xy
+    assert np.array_equal(take_slot(segments, "green").xy, first)  # colour does not matter
+
+
+def test_every_task_has_the_colour_policys_number_of_kinds():
+    for task in TASKS.values():
+        assert len(task.kind_order) == N_KINDS
+        assert len(task.kind_index) == 7
+        assert set(task.kind_index) == set(range(N_KINDS))
+
+
+def test_the_wizard_follows_the_assembly_order():
+    person = participant("wizard", experiment="car", trial="car")
+    w = person.world
+    settings = WizardSettings(delay_s=0.5, lapse=0.0)
+    assert wizard_decision(w, 0.0, settings, np.random.default_rng(0)) == 1  # the chassis
+    w.scene.remaining.remove(1)
+    assert wizard_decision(w, 0.0, settings, np.random.default_rng(0)) == 2  # the cabin
+
+
+@pytest.fixture(scope="module")
+def with_car():
+    return simulate_sessions(
+        SessionSettings(participants=2), POLICY, LAYER, seed=1, car_orders=ORDERS
+    )[0]
+
+
+def test_the_car_trials_follow_table_6_1_and_fill_the_car(with_car, tmp_path):
+    car = with_car[with_car["experiment"] == "car"]
+    assert sorted(car["participant"].unique()) == [f"C{k:02d}" for k in range(1, 17)]
+    third = car[car["participant"] == "C03"].sort_values("session_order")
+    table = ORDERS[ORDERS["participant"] == 3].sort_values("trial")
+    assert third["condition"].tolist() == table["condition"].tolist()
+    assert third["session_order"].tolist() == [1, 2, 3, 4, 5, 6]
+    assert (car["character"] == "car").all() and (car["blocks_total"] == 7).all()
+    assert (car["time_s"] < SessionSettings().max_character_s).all()  # every car is built
+    path = tmp_path / "hrc_characters.csv"
+    with_car.to_csv(path, index=False)
+    assert len(read_validated(path, HRC_CHARACTERS_SCHEMA)) == len(with_car)
+
+
+def test_adding_the_car_task_leaves_the_chapter_5_sessions_as_they_were(sessions, with_car):
+    chapter5 = with_car[with_car["experiment"] != "car"].reset_index(drop=True)
+    pd.testing.assert_frame_equal(chapter5, sessions[0])
