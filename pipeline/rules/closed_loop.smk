@@ -7,9 +7,11 @@ CLOSED_LOOP_FITS = {
 
 
 CLOSED_LOOP_LABEL = f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}"
-# What the simulation reads of closed_loop (not the power settings, which only the power step reads)
+# What the simulation reads of closed_loop: not the power settings, which only the power step
+# reads, nor the car task's trial orders, an input file of the sessions step alone.
 SESSION_SETTINGS = json.dumps(
-    {k: v for k, v in config["closed_loop"].items() if k != "power"}, sort_keys=True
+    {k: v for k, v in config["closed_loop"].items() if k not in ("power", "car_orders")},
+    sort_keys=True,
 )
 
 
