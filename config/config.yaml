@@ -3,8 +3,8 @@ seed: 20240101
 
 input:
   # "synthetic" builds the embedded calibrated cohort under data/raw/synthetic/;
-  # "closed_loop" takes Experiments 1-2 from the closed-loop sessions (the fitted
-  # architecture as the robot), questionnaires and the car task from the calibrated cohort.
+  # "closed_loop" takes Experiments 1-2 and the car task from the closed-loop sessions (the
+  # fitted architecture as the robot), the questionnaires from the calibrated cohort.
   # For real logs give both CSV files (schemas in docs/real_data.md):
   # hrc: {characters: data/raw/hrc_characters.csv, questionnaire: data/raw/questionnaire_items.csv}
   hrc: synthetic

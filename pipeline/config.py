@@ -50,6 +50,15 @@ def validate(config: Mapping, source: str) -> None:
                         f"{source}: key 'chapter4.bounds.{kind}.{name}': [{low}, {high}] is "
                         "empty; expected [low, high] with low < high"
                     )
+        closed, hrc = config.get("closed_loop", {}), config.get("synthetic", {}).get("hrc", {})
+        if config.get("input", {}).get("hrc") == "closed_loop" and closed.get(
+            "participants"
+        ) != hrc.get("n_participants"):
+            lines.append(
+                f"{source}: key 'closed_loop.participants': {closed.get('participants')} with "
+                f"input.hrc closed_loop; expected synthetic.hrc.n_participants "
+                f"({hrc.get('n_participants')}), whose questionnaires the sessions' people answer"
+            )
         start = chapter4.get("start")
         if start is not None and not Path(start).is_file():
             lines.append(

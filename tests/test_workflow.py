@@ -369,9 +369,9 @@ def test_the_closed_loop_source_builds_a_table_from_the_sessions(workdir):
     counts = job_counts(result.stdout)
     assert counts["closed_loop_sessions"] == 1 and counts["closed_loop_input"] == 1
     assert counts["fit_policy"] == 1 and counts["fit_negotiation"] == 1  # the robot's models
-    assert counts["synthetic_hrc"] == 1  # questionnaires and the car task stay calibrated
+    assert counts["synthetic_hrc"] == 1  # the questionnaires stay calibrated
     assert "data/raw/closed_loop/hrc_characters.csv" in result.stdout
-    assert "--simulated exp1 exp2" in result.stdout  # their objective numbers are data
+    assert "--simulated exp1 exp2 car" in result.stdout  # their objective numbers are data
 
 
 # The rules a Slurm run sends alone: each runs long enough that its own job costs little.

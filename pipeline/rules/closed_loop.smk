@@ -68,7 +68,6 @@ if CLOSED_LOOP_HRC:
     rule closed_loop_input:
         input:
             sessions="results/closed_loop/sessions.csv",
-            calibrated=CALIBRATED_CHARACTERS,
         output:
             HRC_CHARACTERS,
         params:
@@ -78,7 +77,7 @@ if CLOSED_LOOP_HRC:
         log:
             "logs/closed_loop_input.log",
         shell:
-            "python -m pipeline closed-loop-input --sessions {input.sessions} --calibrated {input.calibrated}"
+            "python -m pipeline closed-loop-input --sessions {input.sessions}"
             " --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 

@@ -33,7 +33,7 @@ SYNTHETIC_HRC = HRC_SOURCE in ("synthetic", "closed_loop")
 CLOSED_LOOP_HRC = HRC_SOURCE == "closed_loop"
 CALIBRATED_CHARACTERS = "data/raw/synthetic/hrc_characters.csv"
 CALIBRATED_QUESTIONNAIRE = "data/raw/synthetic/questionnaire_items.csv"
-SIMULATED = "exp1 exp2" if CLOSED_LOOP_HRC else ""  # experiments whose objective data are sessions
+SIMULATED = "exp1 exp2 car" if CLOSED_LOOP_HRC else ""  # experiments whose objective data are sessions
 
 # Raw HRC inputs: read by validate_hrc only (pipeline/rules/inputs.smk); every other job
 # reads its typed copies (VALIDATED_HRC). Their kinds go into the validation record.
@@ -45,8 +45,8 @@ if SYNTHETIC_HRC:
     HRC_KIND = "closed-loop" if CLOSED_LOOP_HRC else "synthetic"
     TARGETS = config["synthetic"]["hrc"]["targets"]
     DATA_LABEL = (
-        f"closed-loop sessions with the fitted architecture as the robot (Experiments 1-2) and "
-        f"the calibrated synthetic cohort (questionnaires, car task), seed {SEED}"
+        f"closed-loop sessions with the fitted architecture as the robot (Experiments 1-2, car "
+        f"task) and the calibrated synthetic cohort (questionnaires), seed {SEED}"
         if CLOSED_LOOP_HRC
         else f"synthetic cohort, seed {SEED}"
     )

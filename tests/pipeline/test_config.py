@@ -14,7 +14,7 @@ def good(root):
 
 def test_shipped_configs_are_valid(root):
     config.load(root / "config" / "config.yaml")
-    for overlay in ("test.yaml", "thesis_profile.yaml", "bayes_as_stated.yaml"):
+    for overlay in ("test.yaml", "thesis_profile.yaml", "bayes_as_stated.yaml", "closed_loop.yaml"):
         config.load(root / "config" / "config.yaml", root / "config" / overlay)
 
 
@@ -84,6 +84,15 @@ def test_an_undefined_ga_profile_is_named(good):
     bad = copy.deepcopy(good)
     bad["chapter4"]["profile"] = "thesis-like"
     with pytest.raises(InputError, match="'chapter4.profile': 'thesis-like' is not defined"):
+        config.validate(bad, "my.yaml")
+
+
+def test_closed_loop_input_with_other_participants_than_its_questionnaires_is_named(good):
+    bad = copy.deepcopy(good)
+    bad["input"]["hrc"] = "closed_loop"
+    config.validate(bad, "my.yaml")  # 40 sessions' people, 40 questionnaires each
+    bad["closed_loop"]["participants"] = 4
+    with pytest.raises(InputError, match=r"'closed_loop.participants': 4 .*n_participants \(40\)"):
         config.validate(bad, "my.yaml")
 
 

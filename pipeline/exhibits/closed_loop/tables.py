@@ -95,7 +95,7 @@ def effects_table(
                 {
                     "Experiment": experiment,
                     "Measure": MEASURE_LABELS[measure],
-                    f"Sessions: {labels[first]}": f"{a.mean():.3f}",
+                    "Sessions: model": f"{a.mean():.3f} ({labels[first]})",
                     "Sessions: other": f"{b.mean():.3f} ({labels[second]})",
                     "Difference": f"{diff:+.3f}",
                     "95% CI (paired t)": f"[{low:+.3f}, {high:+.3f}]",
@@ -207,5 +207,7 @@ def decisions_table(samples: pd.DataFrame, characters: pd.DataFrame) -> BuiltTab
         "block once it is above 0.",
         "The wizard (Section 5.3 protocol) decides at the ready pose as soon as the robot is "
         "there, so its robot hardly stands there; its decisions are not logged per step.",
+        "In the car task a character is one trial, its seven parts the blocks, and the model "
+        "is the whole architecture (with the negotiation layer).",
     )
     return BuiltTable(pd.DataFrame(rows), long_values(values), notes)
