@@ -3,14 +3,17 @@ whole closed-loop cohort's cost as it grows.
 
 All participants' sessions advance in one loop, their architectures' fields batched along
 the trial axis; the baseline runs the same participants one after another. On `--subset`
-participants both ways (the same sessions: each participant keeps its plan and random
-stream, so the outputs are identical); then the whole cohort the pipeline simulates
+participants both ways (each participant keeps its plan and random stream, so the
+characters' rows are identical; the fields' float32 sums may differ in their last bits with
+the rows batched together); then the whole cohort the pipeline simulates
 (Experiments 1-2 at `closed_loop.participants` each and the car task's 16 participants of
-Table 6.1) at the calibrated think time, batched, with Experiments 1-2 at a quarter and a
-half of their participants beside it: the cost per participant says whether the cost grows
-linearly. One BLAS thread, as the pipeline runs (multi-threaded BLAS on these small products
-hides the batching's gain). Needs the replicate-1 fits of the integrator and its negotiation
-layer and the pace calibration (`make reproduce`).
+Table 6.1) at the calibrated think time as the pipeline runs it, one batch per experiment
+on `closed_loop.threads` processes, with Experiments 1-2 at a quarter and a half of their
+participants beside it (the cost per participant says whether the cost grows linearly), and
+the whole cohort on one process as the baseline. One BLAS thread, as the pipeline runs
+(multi-threaded BLAS on these small products hides the batching's gain). Needs the
+replicate-1 fits of the integrator and its negotiation layer and the pace calibration
+(`make reproduce`).
 
     .venv/bin/python -m benchmarks.bench_sessions [--subset 8]
 """
@@ -30,7 +33,12 @@ from threadpoolctl import threadpool_limits
 from pipeline.chapter4.result import FitResult
 from pipeline.cli.closed_loop_sessions import read_car_orders
 from pipeline.synthetic.pace import read_pace
-from pipeline.synthetic.sessions import plans, session_settings, simulate_sessions
+from pipeline.synthetic.sessions import (
+    plans,
+    session_settings,
+    simulate_in_shards,
+    simulate_sessions,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -76,16 +84,25 @@ def run_all(subset_size: int) -> None:
     )
     think = read_pace(ROOT / "results/closed_loop/pace.json")
     paced = dataclasses.replace(settings, human=dataclasses.replace(settings.human, think_s=think))
-    n = settings.participants
+    n, workers = settings.participants, section["threads"]
+
+    def sharded(settings, workers):
+        start = time.perf_counter()
+        out = simulate_in_shards(settings, policy, layer.parameters, seed, orders, workers)
+        return out[0], time.perf_counter() - start
+
+    walls = {}
     for share in (4, 2, 1):
-        sized = dataclasses.replace(paced, participants=n // share)
-        rows, wall = run(sized, car=orders)
+        rows, walls[share] = sharded(dataclasses.replace(paced, participants=n // share), workers)
         people = rows["participant"].nunique()
         print(
             f"think time {think:g} s: Experiments 1-2 at {n // share} participants each and the "
             f"car task's {orders['participant'].nunique()} ({people} in all, {len(rows)} "
-            f"characters and trials) batched: {wall:.1f} s, {wall / people:.2f} s a participant"
+            f"characters and trials), a batch per experiment on {workers} processes: "
+            f"{walls[share]:.1f} s, {walls[share] / people:.2f} s a participant"
         )
+    _, alone = sharded(paced, 1)
+    print(f"the whole cohort on 1 process: {alone:.1f} s (x{alone / walls[1]:.2f} the {workers})")
 
 
 if __name__ == "__main__":

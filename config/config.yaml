@@ -125,6 +125,8 @@ ann:
 closed_loop:
   participants: 40                     # per experiment, as in Section 5.5
   car_orders: data/reported/table_6_1_orders.csv  # Chapter 6's car task: its 16 participants' trials
+  threads: 2                           # processes the sessions (shares of participants) and the
+                                       # calibration's grid run on; the outputs do not depend on it
   human: {adherence: 0.9, wait_for_robot: 0.2, adapt_step: 0.15, notice_robot: 0.5, reset_s: 5.0}
   # The one setting fitted to the thesis (pipeline/synthetic/pace.py): the person's think
   # time before each block, so that this condition's mean session time is the thesis's

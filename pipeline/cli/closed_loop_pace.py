@@ -37,7 +37,7 @@ def _calibrate(args: argparse.Namespace) -> None:
     policy, layer = FitResult.read(args.policy_fit), FitResult.read(args.layer_fit)
     at = mean_session_time(settings, policy.parameters, layer.parameters, args.seed, calibration)
     try:
-        record = calibrate(at, calibration, target)
+        record = calibrate(at, calibration, target, workers=args.workers)
     except ValueError as err:
         raise InputError(f"closed_loop.calibration: {err}") from err
     record |= {"source": f"Table {table}, completion_time, {calibration.condition}/mean"}
@@ -53,6 +53,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--grid-cell-m", type=float, required=True, help="the fits' field cell (m)")
     p.add_argument("--substeps", type=int, default=1, help="field steps per step (chapter4)")
     p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--workers", type=int, default=1, help="processes for the grid's points")
     p.add_argument("--policy-fit", required=True, help="the integrator's fit JSON")
     p.add_argument("--layer-fit", required=True, help="the negotiation layer's fit JSON")
     p.add_argument("--reported", required=True, help="data/reported/thesis_numbers.csv")

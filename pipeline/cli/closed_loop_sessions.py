@@ -15,7 +15,7 @@ from pipeline.errors import InputError
 from pipeline.ingest.motion import write_parquet
 from pipeline.io import atomic_path, write_csv
 from pipeline.synthetic.pace import read_pace
-from pipeline.synthetic.sessions import session_settings, simulate_sessions
+from pipeline.synthetic.sessions import session_settings, simulate_in_shards
 
 
 def read_car_orders(path: str) -> pd.DataFrame:
@@ -50,12 +50,13 @@ def _simulate(args: argparse.Namespace) -> None:
     policy, layer = FitResult.read(args.policy_fit), FitResult.read(args.layer_fit)
     if layer.policy != policy.parameters:
         raise ValueError(f"{args.layer_fit} rides on another policy than {args.policy_fit}")
-    characters, samples, frames = simulate_sessions(
+    characters, samples, frames = simulate_in_shards(
         settings,
         policy.parameters,
         layer.parameters,
         args.seed,
         car_orders=read_car_orders(args.car_orders),
+        workers=args.workers,
     )
     write_csv(args.characters, characters)
     write_parquet(args.samples, samples)
@@ -71,6 +72,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--substeps", type=int, default=1, help="field steps per step, as the fits' (chapter4)"
     )
     p.add_argument("--seed", type=int, required=True)
+    p.add_argument(
+        "--workers", type=int, default=1, help="processes, each a share of the participants"
+    )
     p.add_argument("--policy-fit", required=True, help="the integrator's fit JSON")
     p.add_argument("--layer-fit", required=True, help="the negotiation layer's fit JSON")
     p.add_argument("--pace", required=True, help="the calibrated think time (JSON, calibrate-pace)")

@@ -8,9 +8,10 @@ CLOSED_LOOP_FITS = {
 
 CLOSED_LOOP_LABEL = f"closed-loop sessions with the fitted architecture as the robot, seed {SEED}"
 # What the simulation reads of closed_loop: not the power settings, which only the power step
-# reads, nor the car task's trial orders, an input file of the sessions step alone.
+# reads, nor the car task's trial orders, an input file of the sessions step alone, nor the
+# processes it runs on, which do not change its outputs.
 SESSION_SETTINGS = json.dumps(
-    {k: v for k, v in config["closed_loop"].items() if k not in ("power", "car_orders")},
+    {k: v for k, v in config["closed_loop"].items() if k not in ("power", "car_orders", "threads")},
     sort_keys=True,
 )
 
@@ -21,6 +22,7 @@ rule calibrate_pace:
         reported=config["reported"],
     output:
         "results/closed_loop/pace.json",
+    threads: config["closed_loop"]["threads"]
     params:
         seed=SEED,
         settings=SESSION_SETTINGS,
@@ -33,7 +35,7 @@ rule calibrate_pace:
         "logs/calibrate_pace.log",
     shell:
         "python -m pipeline calibrate-pace --settings {params.settings:q} --grid-cell-m {params.grid}"
-        " --substeps {params.substeps} --seed {params.seed} --policy-fit {input.policy}"
+        " --substeps {params.substeps} --seed {params.seed} --workers {threads} --policy-fit {input.policy}"
         " --layer-fit {input.layer} --reported {input.reported} --out {output} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 
@@ -46,6 +48,7 @@ rule closed_loop_sessions:
         characters="results/closed_loop/sessions.csv",
         samples="results/closed_loop/samples.parquet",
         frames="results/closed_loop/frames.pkl",
+    threads: config["closed_loop"]["threads"]
     params:
         seed=SEED,
         settings=SESSION_SETTINGS,
@@ -59,7 +62,7 @@ rule closed_loop_sessions:
     shell:
         "python -m pipeline simulate-sessions --settings {params.settings:q} --grid-cell-m {params.grid}"
         " --substeps {params.substeps}"
-        " --seed {params.seed} --policy-fit {input.policy} --layer-fit {input.layer} --pace {input.pace}"
+        " --seed {params.seed} --workers {threads} --policy-fit {input.policy} --layer-fit {input.layer} --pace {input.pace}"
         " --car-orders {input.car_orders} --characters {output.characters} --samples {output.samples} --frames {output.frames} 3>&2 2> {log} || (cat {log} >&2; exit 1)"
 
 

@@ -15,9 +15,12 @@ number (the other conditions' times, robot shares, conflicts, Experiment 2) is a
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
@@ -61,28 +64,44 @@ def mean_session_time(
     calibration: PaceCalibration,
 ) -> Callable[[float], float]:
     """think_s -> the calibration condition's mean session time (s) over its first
-    participants, each on its own seeded random stream, as the full run simulates them."""
+    participants, each on its own seeded random stream, as the full run simulates them (a
+    picklable function, so the grid's points can run in processes of their own)."""
+    return functools.partial(
+        _mean_session_time,
+        settings=settings,
+        policy=policy,
+        layer=layer,
+        seed=seed,
+        calibration=calibration,
+    )
+
+
+def _mean_session_time(think_s: float, *, settings, policy, layer, seed, calibration) -> float:
     first = [f"{calibration.experiment}_p{k + 1:02d}" for k in range(calibration.participants)]
-
-    def at(think_s: float) -> float:
-        human = dataclasses.replace(settings.human, think_s=float(think_s))
-        characters, _, _ = simulate_sessions(
-            dataclasses.replace(settings, human=human), policy, layer, seed, only=first
-        )
-        measures = objective_measures(characters)
-        chosen = measures[
-            (measures.condition == calibration.condition) & (measures.measure == "completion_time")
-        ]
-        return float(chosen.value.mean())
-
-    return at
+    human = dataclasses.replace(settings.human, think_s=float(think_s))
+    characters, _, _ = simulate_sessions(
+        dataclasses.replace(settings, human=human), policy, layer, seed, only=first
+    )
+    measures = objective_measures(characters)
+    chosen = measures[
+        (measures.condition == calibration.condition) & (measures.measure == "completion_time")
+    ]
+    return float(chosen.value.mean())
 
 
 def calibrate(
-    session_time: Callable[[float], float], calibration: PaceCalibration, target_s: float
+    session_time: Callable[[float], float],
+    calibration: PaceCalibration,
+    target_s: float,
+    workers: int = 1,
 ) -> dict:
-    """The calibrated think time and the grid it came from (a JSON-ready record)."""
-    times = [session_time(t) for t in calibration.think_s]
+    """The calibrated think time and the grid it came from (a JSON-ready record); the grid's
+    points on `workers` processes (each point is a run of its own)."""
+    if workers > 1:
+        with ProcessPoolExecutor(workers, mp_context=get_context("fork")) as pool:
+            times = list(pool.map(session_time, calibration.think_s))
+    else:
+        times = [session_time(t) for t in calibration.think_s]
     think = interpolate(calibration.think_s, times, target_s)
     return {
         "think_s": round(think, 3),

@@ -33,7 +33,9 @@ are data, not calibration.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from multiprocessing import get_context
 
 import numpy as np
 import pandas as pd
@@ -222,6 +224,7 @@ class Participant:
         self.records: list[dict] = []
         self.world: World | None = None
         self.done = False
+        self._still: tuple[Hand, int, np.ndarray] | None = None  # see hand_xy
 
     def latency(self) -> float:
         """The time before a decision: the hand's decision latency and the person's think
@@ -229,6 +232,20 @@ class Participant:
         latency = float(self.rng.gamma(6.0, self.s.motion.latency_s / 6.0))
         think = self.s.human.think_s
         return latency + (float(self.rng.gamma(4.0, think / 4.0)) if think > 0 else 0.0)
+
+    def hand_xy(self, t: float) -> np.ndarray:
+        """The wrist at t (`Hand.xy`), kept while the wrist is still. Once every move has
+        ended, each adds its whole displacement (its minimum-jerk phase is clipped at 1), so
+        the position is the same bits at any later t until a new move is planned; most of a
+        session the person thinks, and evaluating every move of the character at every
+        step was a fifth of the sessions' time."""
+        hand = self.world.hand
+        if self._still is not None and self._still[0] is hand and self._still[1] == len(hand.moves):
+            return self._still[2]
+        xy = hand.xy(t)
+        if all(t0 + duration <= t for t0, duration, *_ in hand.moves):
+            self._still = (hand, len(hand.moves), xy)
+        return xy
 
     def start(self, t: float) -> World:
         character = self.plan.characters[self.session][self.index]
@@ -387,16 +404,17 @@ def simulate_sessions(
     the model's decisions) and, for the participant named `record` (default: the first of
     Experiment 1 to start with the negotiation layer), the fields, hand, gripper and blocks
     of its first character at every step. `only` restricts the run to some participants
-    (each keeps its own plan and random stream)."""
+    (each keeps its own plan and random stream, so a participant's rows are the same in any
+    run that has it: `simulate_in_shards`). The samples are in plan order, each
+    participant's in time order."""
+    every = plans(settings, seed, car_orders)
     people = [
         Participant(p, settings, seeds.stream(seed, "session_person", k))
-        for k, p in enumerate(plans(settings, seed, car_orders))
+        for k, p in enumerate(every)
         if only is None or p.participant in only
     ]
     if record is None:
-        record = next(
-            (p.plan.participant for p in people if p.plan.conditions[0] == "negotiation"), None
-        )
+        record = default_record(every)
     grid = Grid(settings.grid_cell_m)
     n = len(people)
     starts = [p.start(0.0) for p in people]
@@ -415,7 +433,7 @@ def simulate_sessions(
     t = 0.0
     while not all(p.done for p in people):
         t = round(t + settings.step_s, 6)
-        hands = np.stack([p.world.hand.xy(t) if not p.done else np.zeros(2) for p in people])
+        hands = np.stack([p.hand_xy(t) if not p.done else np.zeros(2) for p in people])
         arms = np.stack([p.world.arm.xy(t) if not p.done else np.zeros(2) for p in people])
         on_table = np.array(
             [
@@ -479,4 +497,48 @@ def simulate_sessions(
         "hand_x", "hand_y", "robot_x", "robot_y", "robot_state", "robot_target",
         "model_with_layer", "model_without_layer", "peak_with_layer", "peak_without_layer",
     ]  # fmt: skip
-    return characters, pd.DataFrame(samples, columns=columns), frames
+    order = {p.plan.participant: k for k, p in enumerate(people)}
+    samples = pd.DataFrame(samples, columns=columns)
+    samples = samples.iloc[np.argsort(samples["participant"].map(order), kind="stable")]
+    return characters, samples.reset_index(drop=True), frames
+
+
+def default_record(every: list[Plan]) -> str | None:
+    """The participant whose first character is drawn: the first to start with the layer."""
+    return next((p.participant for p in every if p.conditions[0] == "negotiation"), None)
+
+
+def _shard(job: tuple) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    settings, policy, layer, seed, only, car_orders, record = job
+    return simulate_sessions(settings, policy, layer, seed, record, only, car_orders)
+
+
+def simulate_in_shards(
+    settings: SessionSettings,
+    policy: Mapping[str, float],
+    layer: Mapping[str, float],
+    seed: int,
+    car_orders: pd.DataFrame | None = None,
+    workers: int = 1,
+) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """Every participant's sessions, one batch (`simulate_sessions`) per experiment, the
+    batches on `workers` processes; rows and samples in plan order. Each participant's
+    sessions depend only on its plan and random stream, but a field's float32 sums depend
+    in their last bits on the rows batched with it, so the batches are fixed by the
+    experiments and never by the workers: the outputs are the same bytes on any number
+    of processes (tests/pipeline/synthetic/test_sessions.py)."""
+    every = plans(settings, seed, car_orders)
+    shares: dict[str, list[str]] = {}
+    for plan in every:
+        shares.setdefault(plan.experiment, []).append(plan.participant)
+    record = default_record(every)
+    jobs = [(settings, policy, layer, seed, share, car_orders, record) for share in shares.values()]
+    if workers > 1 and len(jobs) > 1:
+        with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=get_context("fork")) as pool:
+            parts = list(pool.map(_shard, jobs))
+    else:
+        parts = [_shard(job) for job in jobs]
+    characters = pd.concat([part[0] for part in parts], ignore_index=True)
+    samples = pd.concat([part[1] for part in parts], ignore_index=True)
+    drawn = [part[2] for part, share in zip(parts, shares.values(), strict=True) if record in share]
+    return characters, samples, drawn[0] if drawn else parts[0][2]

@@ -15,6 +15,7 @@ from pipeline.synthetic.sessions import (
     Plan,
     SessionSettings,
     plans,
+    simulate_in_shards,
     simulate_sessions,
 )
 from pipeline.synthetic.wizard import WizardSettings, wizard_decision
@@ -159,10 +160,15 @@ def test_the_wizard_follows_the_assembly_order():
 
 
 @pytest.fixture(scope="module")
-def with_car():
+def with_car_run():
     return simulate_sessions(
         SessionSettings(participants=2), POLICY, LAYER, seed=1, car_orders=ORDERS
-    )[0]
+    )
+
+
+@pytest.fixture(scope="module")
+def with_car(with_car_run):
+    return with_car_run[0]
 
 
 def test_the_car_trials_follow_table_6_1_and_fill_the_car(with_car, tmp_path):
@@ -182,3 +188,27 @@ def test_the_car_trials_follow_table_6_1_and_fill_the_car(with_car, tmp_path):
 def test_adding_the_car_task_leaves_the_chapter_5_sessions_as_they_were(sessions, with_car):
     chapter5 = with_car[with_car["experiment"] != "car"].reset_index(drop=True)
     pd.testing.assert_frame_equal(chapter5, sessions[0])
+
+
+def test_the_kept_wrist_position_is_the_hands_own_at_every_step():
+    person = participant()
+    hand = person.world.hand
+    hand.move_to(0.5, np.array([-0.25, 0.0]), 0.03)
+    hand.move_to(1.0, np.array([0.1, 0.05]), 0.03, lift=0.05)  # superposed on the first
+    for t in np.arange(0.0, 6.0, 0.15):
+        assert np.array_equal(person.hand_xy(t), hand.xy(t))  # the same bits
+        if t > 4.0 and len(hand.moves) == 2:
+            hand.move_to(t + 0.3, np.array([0.0, -0.2]), 0.03)  # a new move after a still spell
+    assert person._still is not None and person._still[1] == 3  # kept, and renewed
+
+
+def test_sessions_in_shards_are_the_same_bytes_on_any_number_of_processes(with_car):
+    settings = SessionSettings(participants=2)
+    one = simulate_in_shards(settings, POLICY, LAYER, seed=1, car_orders=ORDERS, workers=1)
+    two = simulate_in_shards(settings, POLICY, LAYER, seed=1, car_orders=ORDERS, workers=2)
+    pd.testing.assert_frame_equal(one[0], two[0])
+    pd.testing.assert_frame_equal(one[1], two[1])
+    assert one[2]["participant"] == two[2]["participant"] and len(one[2]["t"]) > 10
+    assert np.array_equal(np.stack(one[2]["hand"]), np.stack(two[2]["hand"]))
+    # and a participant's sessions do not depend on the others batched with it
+    pd.testing.assert_frame_equal(one[0], with_car)
