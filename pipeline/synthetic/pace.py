@@ -98,7 +98,7 @@ def calibrate(
     """The calibrated think time and the grid it came from (a JSON-ready record); the grid's
     points on `workers` processes (each point is a run of its own)."""
     if workers > 1:
-        with ProcessPoolExecutor(workers, mp_context=get_context("fork")) as pool:
+        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
             times = list(pool.map(session_time, calibration.think_s))
     else:
         times = [session_time(t) for t in calibration.think_s]

@@ -534,7 +534,7 @@ def simulate_in_shards(
     record = default_record(every)
     jobs = [(settings, policy, layer, seed, share, car_orders, record) for share in shares.values()]
     if workers > 1 and len(jobs) > 1:
-        with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=get_context("fork")) as pool:
+        with ProcessPoolExecutor(min(workers, len(jobs)), mp_context=get_context("spawn")) as pool:
             parts = list(pool.map(_shard, jobs))
     else:
         parts = [_shard(job) for job in jobs]
