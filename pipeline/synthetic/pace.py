@@ -24,6 +24,7 @@ from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from pipeline.measures.hrc import objective_measures
 from pipeline.synthetic.sessions import SessionSettings, simulate_sessions
@@ -79,9 +80,10 @@ def mean_session_time(
 def _mean_session_time(think_s: float, *, settings, policy, layer, seed, calibration) -> float:
     first = [f"{calibration.experiment}_p{k + 1:02d}" for k in range(calibration.participants)]
     human = dataclasses.replace(settings.human, think_s=float(think_s))
-    characters, _, _ = simulate_sessions(
-        dataclasses.replace(settings, human=human), policy, layer, seed, only=first
-    )
+    with threadpool_limits(1):  # whatever BLAS threads the job was given (sessions._shard)
+        characters, _, _ = simulate_sessions(
+            dataclasses.replace(settings, human=human), policy, layer, seed, only=first
+        )
     measures = objective_measures(characters)
     chosen = measures[
         (measures.condition == calibration.condition) & (measures.measure == "completion_time")

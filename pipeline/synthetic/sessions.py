@@ -39,6 +39,7 @@ from multiprocessing import get_context
 
 import numpy as np
 import pandas as pd
+from threadpoolctl import threadpool_limits
 
 from dnf_core.colour_policy import demonstrate
 from dnf_core.online_architecture import OnlineArchitecture
@@ -509,8 +510,12 @@ def default_record(every: list[Plan]) -> str | None:
 
 
 def _shard(job: tuple) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """One batch, with one BLAS thread whatever the process was given: Snakemake sets a
+    job's BLAS threads to its `threads`, and two processes each multi-threading the fields'
+    small products on two cores ran ten times slower than one thread each."""
     settings, policy, layer, seed, only, car_orders, record = job
-    return simulate_sessions(settings, policy, layer, seed, record, only, car_orders)
+    with threadpool_limits(1):
+        return simulate_sessions(settings, policy, layer, seed, record, only, car_orders)
 
 
 def simulate_in_shards(
