@@ -60,6 +60,9 @@ from pipeline.task_geometry import (
 
 EXPERIMENTS = ("exp1", "exp2")
 RIGHT_HANDED = {"exp1": (38, 40), "exp2": (37, 40), "car": (14, 16)}  # Sections 5.5, 6.4
+# Whether a model condition's robot decides with the negotiation layer (the car task's model
+# is the whole architecture).
+WITH_LAYER = {"negotiation": True, "no_negotiation": False, "model": True}
 
 
 @dataclass(frozen=True)
@@ -237,9 +240,9 @@ class Participant:
     def hand_xy(self, t: float) -> np.ndarray:
         """The wrist at t (`Hand.xy`), kept while the wrist is still. Once every move has
         ended, each adds its whole displacement (its minimum-jerk phase is clipped at 1), so
-        the position is the same bits at any later t until a new move is planned; most of a
-        session the person thinks, and evaluating every move of the character at every
-        step was a fifth of the sessions' time."""
+        the position is the same bits at any later t until a new move is planned. Most of a
+        session the person thinks; evaluating every move of the character at every step was
+        a fifth of the sessions' profile (a few per cent of their wall time)."""
         hand = self.world.hand
         if self._still is not None and self._still[0] is hand and self._still[1] == len(hand.moves):
             return self._still[2]
@@ -450,8 +453,6 @@ def simulate_sessions(
             if p.done or t < paused[k]:
                 continue
             w = p.world
-            model = {"negotiation": with_layer[k], "no_negotiation": without[k]}
-            model["model"] = model["negotiation"]  # the car task's model: the whole architecture
             while min(w.human_at, w.robot_at) <= t and w.end is None:
                 if w.human_at <= w.robot_at:
                     p.human_step(w.human_at)
@@ -460,7 +461,7 @@ def simulate_sessions(
                     decision = (
                         wizard_decision(w, moment, settings.wizard, p.rng)
                         if w.condition == "wizard"
-                        else int(model[w.condition])
+                        else int((with_layer if WITH_LAYER[w.condition] else without)[k])
                     )
                     p.robot_step(moment, decision)
             samples.append(
